@@ -1,0 +1,149 @@
+/* gaze C API (libgaze.so): what scripts and programs call. Python's `gaze` package binds exactly
+ * these functions.
+ *
+ * Handles are opaque and have create/destroy pairs. Every fallible function returns a
+ * gaze_status_t; on failure gaze_last_error() says what went wrong, naming the argument, file, key or
+ * plugin. No C++ exception leaves any function. A handle is used by one thread at a time unless a
+ * function says otherwise. Strings the library returns are owned by the object they came from. */
+#ifndef GAZE_H
+#define GAZE_H
+
+#include "component.h"
+#include "host/log.h"
+#include "host/world.h"
+#include "status.h"
+#include "types.h"
+#include "version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GAZE_API __attribute__((visibility("default")))
+
+/** A set of loaded plugins and the components created from them. */
+typedef struct gaze_context gaze_context_t;
+/** A component created from a plugin (a utility, grasp synthesizer, camera or robot). */
+typedef struct gaze_instance gaze_instance_t;
+/** A world model (occupancy map and object cloud). Created by the world API. */
+typedef struct gaze_world gaze_world_t;
+
+/* ---- library ---------------------------------------------------------------------------------- */
+
+/** The plugin ABI version this library implements (and requires of plugins). [thread-safe] */
+GAZE_API gaze_version_t gaze_abi_version(void);
+
+/** The library's release, "0.1.0". Static storage. [thread-safe] */
+GAZE_API const char *gaze_library_version(void);
+
+/** The message of the last failed call on this thread, "" when none. Valid until the next gaze call
+ *  on this thread. [thread-safe] */
+GAZE_API const char *gaze_last_error(void);
+
+/** The constant's name, "GAZE_ERROR_CONFIG"; static storage. [thread-safe] */
+GAZE_API const char *gaze_status_name(gaze_status_t status);
+
+/* ---- context ---------------------------------------------------------------------------------- */
+
+/** Creates an empty context into `*context`. */
+GAZE_API gaze_status_t gaze_context_create(gaze_context_t **context);
+
+/** Destroys the context: every instance still alive, then every plugin (deinit, unload). NULL is a
+ *  no-op. Instance handles of this context are invalid afterwards. */
+GAZE_API void gaze_context_destroy(gaze_context_t *context);
+
+/** Loads the plugin file `path`, or every `*.so` directly inside the directory `path`. Adds the
+ *  number of components registered to `*component_count` when it is not NULL. A file that is refused
+ *  (not a shared object, no entry symbol, undefined symbols, ABI mismatch, duplicate component id,
+ *  init failing) fails the call with a message naming the file and the fix; in a directory, the
+ *  other files still load and the message lists every refusal. */
+GAZE_API gaze_status_t gaze_context_load_plugins(gaze_context_t *context, const char *path,
+                                                 uint32_t *component_count);
+
+/** Loads the directories of the plugin search path: GAZE_PLUGIN_PATH (colon-separated), then the
+ *  plugin directory beside this library (`<libdir>/gaze/plugins`, in the build tree and an
+ *  install), then the install's. Directories that do not exist are skipped. */
+GAZE_API gaze_status_t gaze_context_load_default_plugins(gaze_context_t *context,
+                                                         uint32_t *component_count);
+
+/** The plugin search path that gaze_context_load_default_plugins uses, colon-separated. Owned by
+ *  the context, valid until the next call of this function or the context's destruction. */
+GAZE_API const char *gaze_context_plugin_search_path(gaze_context_t *context);
+
+/** Routes log messages (the host's and the plugins') to `callback`, or, with NULL, to standard
+ *  error for severity ≥ `min_severity`. The callback may be called from any thread, concurrently;
+ *  its strings are valid during the call. */
+typedef void (*gaze_log_callback_t)(void *user_data, gaze_log_severity_t severity,
+                                    const char *source, const char *message);
+GAZE_API gaze_status_t gaze_context_set_log(gaze_context_t *context, gaze_log_callback_t callback,
+                                            void *user_data, gaze_log_severity_t min_severity);
+
+/** A component the context can create, as its plugin describes it. Strings are owned by the
+ *  context and valid until it is destroyed. */
+typedef struct gaze_component_info {
+   gaze_component_kind_t kind;
+   uint32_t reserved;
+   const char *id;
+   const char *name;
+   const char *vendor;
+   const char *version;
+   const char *description;
+   const char *features;     /**< space-separated, e.g. "deterministic reentrant" */
+   const char *params_json;  /**< JSON array of {name, type, default, min, max, choices, description} */
+   const char *plugin_path;  /**< the file it came from */
+} gaze_component_info_t;
+
+/** Number of components loaded so far. */
+GAZE_API uint32_t gaze_context_component_count(const gaze_context_t *context);
+
+/** Fills `*info` for component `index` (< count), in loading order. */
+GAZE_API gaze_status_t gaze_context_component_info(const gaze_context_t *context, uint32_t index,
+                                                   gaze_component_info_t *info);
+
+/* ---- instances -------------------------------------------------------------------------------- */
+
+/** Creates component `component_id` with `config_json` (a JSON object; NULL means "{}"). The config
+ *  is checked against the component's declared params first: an unknown key, a wrong type or a
+ *  value out of range fails with GAZE_ERROR_CONFIG naming the key. */
+GAZE_API gaze_status_t gaze_instance_create(gaze_context_t *context, const char *component_id,
+                                            const char *config_json, gaze_instance_t **instance);
+
+/** Destroys the instance. NULL is a no-op. */
+GAZE_API void gaze_instance_destroy(gaze_instance_t *instance);
+
+/** Describes the instance's component; strings owned by the context. */
+GAZE_API gaze_status_t gaze_instance_info(const gaze_instance_t *instance,
+                                          gaze_component_info_t *info);
+
+/** The instance's effective config (defaults filled in) as JSON, owned by the instance. */
+GAZE_API const char *gaze_instance_config(const gaze_instance_t *instance);
+
+/* ---- utilities -------------------------------------------------------------------------------- */
+
+/** What to score. Borrowed for the duration of the call. */
+typedef struct gaze_utility_request {
+   const gaze_view_t *views;        /**< Ξ; each view's `index` must equal its position */
+   uint32_t view_count;
+   uint32_t visited_count;
+   const uint32_t *visited;         /**< V as positions in `views`; NULL when visited_count is 0 */
+   const gaze_grasp_t *grasp;       /**< τ with contacts and F_τ, or NULL */
+   const double *contact_quality;   /**< z_i per contact, or NULL */
+   const gaze_world_t *world;       /**< or NULL */
+   gaze_intrinsics_t intrinsics;    /**< the camera; width 0 means the Carmine 1.09 default */
+   uint64_t seed;
+} gaze_utility_request_t;
+
+/** Scores every view of `request` with the utility `instance` into `scores` (caller-owned,
+ *  `score_capacity` ≥ view_count). Arguments are checked first (NULL with a count, non-finite or
+ *  non-unit poses, visited positions out of range); the plugin's answer is checked after (every
+ *  score written and finite, the count right): a fault fails with GAZE_ERROR_PLUGIN_FAULT naming
+ *  the component id, the view and the value. */
+GAZE_API gaze_status_t gaze_utility_evaluate(gaze_instance_t *instance,
+                                             const gaze_utility_request_t *request, double *scores,
+                                             uint32_t score_capacity);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,192 @@
+// The C API of libgaze.so: handles over the C++ core, exceptions turned into status codes.
+#include <gaze/gaze.h>
+
+#include "capi/src/api_error.h"
+#include "core/common/carmine.h"
+#include "core/plugin/plugin_host.h"
+#include "core/plugin/search_path.h"
+#include "core/plugin/utility_call.h"
+
+#include <gaze/ext/utility.h>
+
+#include <memory>
+#include <mutex>
+#include <set>
+
+using gaze::api::guarded;
+using gaze::api::require;
+
+struct gaze_context {
+   gaze::PluginHost host;
+   std::set<gaze_instance *> instances;  ///< alive; destroyed with the context
+   std::string search_path;
+};
+
+struct gaze_instance {
+   gaze_context *context;
+   std::unique_ptr<gaze::ComponentInstance> component;
+};
+
+namespace {
+
+void fill_info(const gaze::ComponentRecord &r, gaze_component_info_t *info) {
+   *info = gaze_component_info_t{};
+   info->kind = r.descriptor->kind;
+   info->id = r.descriptor->id;
+   info->name = r.descriptor->name;
+   info->vendor = r.descriptor->vendor ? r.descriptor->vendor : "";
+   info->version = r.descriptor->version;
+   info->description = r.descriptor->description;
+   info->features = r.features.c_str();
+   info->params_json = r.params_json.c_str();
+   info->plugin_path = r.plugin->path().c_str();
+}
+
+gaze_instance *checked(gaze_instance *instance) {
+   require(instance, "instance");
+   require(instance->component.get(), "instance's component");
+   return instance;
+}
+
+} // namespace
+
+extern "C" {
+
+GAZE_API gaze_version_t gaze_abi_version(void) { return gaze_version_t GAZE_ABI_VERSION_INIT; }
+
+GAZE_API const char *gaze_library_version(void) { return GAZE_LIBRARY_VERSION; }
+
+GAZE_API const char *gaze_last_error(void) { return gaze::api::last_error(); }
+
+GAZE_API const char *gaze_status_name(gaze_status_t status) { return gaze::status_name(status); }
+
+GAZE_API gaze_status_t gaze_context_create(gaze_context_t **context) {
+   return guarded([&] {
+      require(context, "context");
+      *context = nullptr;
+      *context = new gaze_context();
+   });
+}
+
+GAZE_API void gaze_context_destroy(gaze_context_t *context) {
+   if (!context) return;
+   guarded([&] {
+      for (gaze_instance *instance : context->instances) delete instance;
+      context->instances.clear();
+      delete context;
+   });
+}
+
+GAZE_API gaze_status_t gaze_context_load_plugins(gaze_context_t *context, const char *path, uint32_t *component_count) {
+   return guarded([&] {
+      require(context, "context");
+      require(path, "path");
+      const size_t added = context->host.load(path);
+      if (component_count) *component_count += static_cast<uint32_t>(added);
+   });
+}
+
+GAZE_API gaze_status_t gaze_context_load_default_plugins(gaze_context_t *context, uint32_t *component_count) {
+   return guarded([&] {
+      require(context, "context");
+      const size_t added = context->host.load_directories(gaze::default_plugin_directories());
+      if (component_count) *component_count += static_cast<uint32_t>(added);
+   });
+}
+
+GAZE_API const char *gaze_context_plugin_search_path(gaze_context_t *context) {
+   if (!context) return "";
+   guarded([&] {
+      std::string joined;
+      for (const std::string &dir : gaze::default_plugin_directories()) joined += (joined.empty() ? "" : ":") + dir;
+      context->search_path = joined;
+   });
+   return context->search_path.c_str();
+}
+
+GAZE_API gaze_status_t gaze_context_set_log(gaze_context_t *context, gaze_log_callback_t callback, void *user_data,
+                                            gaze_log_severity_t min_severity) {
+   return guarded([&] {
+      require(context, "context");
+      if (min_severity < GAZE_LOG_DEBUG || min_severity > GAZE_LOG_ERROR)
+         gaze::fail(GAZE_ERROR_INVALID_ARGUMENT, "min_severity " + std::to_string(min_severity) + " is not a gaze_log_severity_t");
+      context->host.logger().set_destination(callback, user_data, min_severity);
+   });
+}
+
+GAZE_API uint32_t gaze_context_component_count(const gaze_context_t *context) {
+   return context ? static_cast<uint32_t>(context->host.components().size()) : 0;
+}
+
+GAZE_API gaze_status_t gaze_context_component_info(const gaze_context_t *context, uint32_t index,
+                                                   gaze_component_info_t *info) {
+   return guarded([&] {
+      require(context, "context");
+      require(info, "info");
+      const auto &components = context->host.components();
+      if (index >= components.size())
+         gaze::fail(GAZE_ERROR_INVALID_ARGUMENT, "component index " + std::to_string(index) + " is out of range (" +
+                                                     std::to_string(components.size()) + " components loaded)");
+      fill_info(components[index], info);
+   });
+}
+
+GAZE_API gaze_status_t gaze_instance_create(gaze_context_t *context, const char *component_id, const char *config_json,
+                                            gaze_instance_t **instance) {
+   return guarded([&] {
+      require(instance, "instance");
+      *instance = nullptr;
+      require(context, "context");
+      require(component_id, "component_id");
+      auto created = std::make_unique<gaze_instance>();
+      created->context = context;
+      created->component = context->host.create(component_id, config_json);
+      context->instances.insert(created.get());
+      *instance = created.release();
+   });
+}
+
+GAZE_API void gaze_instance_destroy(gaze_instance_t *instance) {
+   if (!instance) return;
+   guarded([&] {
+      instance->context->instances.erase(instance);
+      delete instance;
+   });
+}
+
+GAZE_API gaze_status_t gaze_instance_info(const gaze_instance_t *instance, gaze_component_info_t *info) {
+   return guarded([&] {
+      require(instance, "instance");
+      require(info, "info");
+      const gaze::ComponentRecord *record = instance->context->host.find(instance->component->id());
+      require(record, "instance's component record");
+      fill_info(*record, info);
+   });
+}
+
+GAZE_API const char *gaze_instance_config(const gaze_instance_t *instance) {
+   return instance && instance->component ? instance->component->config_json().c_str() : "";
+}
+
+GAZE_API gaze_status_t gaze_utility_evaluate(gaze_instance_t *instance, const gaze_utility_request_t *request,
+                                             double *scores, uint32_t score_capacity) {
+   return guarded([&] {
+      checked(instance);
+      require(request, "request");
+      if (request->world)
+         gaze::fail(GAZE_ERROR_NOT_AVAILABLE, "request.world: this gaze has no world model yet; pass NULL");
+      gaze_utility_query_t query{};
+      query.world = nullptr;
+      query.views = request->views;
+      query.view_count = request->view_count;
+      query.visited_count = request->visited_count;
+      query.visited = request->visited;
+      query.grasp = request->grasp;
+      query.contact_quality = request->contact_quality;
+      query.intrinsics = request->intrinsics.width == 0 ? gaze::carmine_intrinsics() : request->intrinsics;
+      query.seed = request->seed;
+      gaze::evaluate_utility(*instance->component, query, scores, score_capacity);
+   });
+}
+
+} // extern "C"

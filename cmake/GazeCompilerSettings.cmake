@@ -1,0 +1,20 @@
+# Warnings are errors; optional sanitizers; ccache when present.
+find_program(GAZE_CCACHE ccache)
+if(GAZE_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${GAZE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GAZE_CCACHE})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+
+if(GAZE_SANITIZE)
+  set(GAZE_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${GAZE_SANITIZER_FLAGS})
+  add_link_options(${GAZE_SANITIZER_FLAGS})
+  # Python is not sanitized: its tests preload the ASan runtime.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE GAZE_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                  OUTPUT_VARIABLE GAZE_UBSAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()

@@ -1,0 +1,1 @@
+# Installs headers, libgaze.so, the plugins, a CMake package and gaze.pc.

@@ -1,0 +1,1 @@
+# gaze-validate: conformance checks of a plugin file (see docs/plugin-guide.md).
