@@ -1,0 +1,15 @@
+# Benchmarks: each prints `BENCH <name> ratio=<baseline/ours> ours_ms=<median> baseline_ms=<median>`.
+# `make bench` builds the target gaze_benchmarks and runs every bench_* program in build/bench.
+add_custom_target(gaze_benchmarks)
+
+function(gaze_add_bench name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(gaze_benchmarks ${name})
+endfunction()
+
+gaze_add_bench(bench_utility_call bench_utility_call.cpp)
+target_link_libraries(bench_utility_call PRIVATE gaze ${CMAKE_DL_LIBS})
+target_compile_definitions(bench_utility_call PRIVATE GAZE_BENCH_PLUGIN="$<TARGET_FILE:gaze_utility_random>")
+add_dependencies(bench_utility_call gaze_utility_random)

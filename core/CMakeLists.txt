@@ -18,4 +18,11 @@ target_compile_definitions(gaze_core PRIVATE
   GAZE_VERSION_STRING="${PROJECT_VERSION}")
 set_target_properties(gaze_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
+# Modules add their sources to gaze_core from their own folder (one CMakeLists.txt each).
+foreach(module world views io mapping visibility perception hand)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
 add_subdirectory(validator)

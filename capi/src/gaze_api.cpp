@@ -42,6 +42,19 @@ void fill_info(const gaze::ComponentRecord &r, gaze_component_info_t *info) {
    info->plugin_path = r.plugin->path().c_str();
 }
 
+/// Runs a load and adds the components it registered to `*count`, also when it fails in part.
+template <class Load>
+void count_added(const gaze_context *context, uint32_t *count, Load &&load) {
+   const size_t before = context->host.components().size();
+   try {
+      load();
+   } catch (...) {
+      if (count) *count += static_cast<uint32_t>(context->host.components().size() - before);
+      throw;
+   }
+   if (count) *count += static_cast<uint32_t>(context->host.components().size() - before);
+}
+
 gaze_instance *checked(gaze_instance *instance) {
    require(instance, "instance");
    require(instance->component.get(), "instance's component");
@@ -81,16 +94,14 @@ GAZE_API gaze_status_t gaze_context_load_plugins(gaze_context_t *context, const 
    return guarded([&] {
       require(context, "context");
       require(path, "path");
-      const size_t added = context->host.load(path);
-      if (component_count) *component_count += static_cast<uint32_t>(added);
+      count_added(context, component_count, [&] { context->host.load(path); });
    });
 }
 
 GAZE_API gaze_status_t gaze_context_load_default_plugins(gaze_context_t *context, uint32_t *component_count) {
    return guarded([&] {
       require(context, "context");
-      const size_t added = context->host.load_directories(gaze::default_plugin_directories());
-      if (component_count) *component_count += static_cast<uint32_t>(added);
+      count_added(context, component_count, [&] { context->host.load_directories(gaze::default_plugin_directories()); });
    });
 }
 

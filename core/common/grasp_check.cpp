@@ -11,6 +11,8 @@ namespace {
 
 bool finite(const gaze_vec3_t &v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 double norm(const gaze_vec3_t &v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+/// Normals are unit vectors (SPEC.md); the same tolerance as quaternions.
+constexpr double kUnitTolerance = kQuaternionNormTolerance;
 
 } // namespace
 
@@ -49,13 +51,15 @@ void check_grasp(const gaze_grasp_t &g, const std::string &what) {
       if (!std::isfinite(c.weight) || c.weight < 0)
          fail(GAZE_ERROR_INVALID_ARGUMENT, at + ": weight " + std::to_string(c.weight) + " must be finite and ≥ 0");
       if (!finite(c.position)) fail(GAZE_ERROR_INVALID_ARGUMENT, at + ": position is not finite");
-      if (!finite(c.normal) || norm(c.normal) < 1e-9) fail(GAZE_ERROR_INVALID_ARGUMENT, at + ": normal is zero or not finite");
+      if (!finite(c.normal) || std::fabs(norm(c.normal) - 1.0) > kUnitTolerance)
+         fail(GAZE_ERROR_INVALID_ARGUMENT, at + ": normal has length " + std::to_string(norm(c.normal)) + ", expected a unit vector");
    }
    if (g.link_normal_count > 0 && !g.link_normals)
       fail(GAZE_ERROR_INVALID_ARGUMENT, what + ": link_normals is NULL with a count");
    for (uint32_t i = 0; i < g.link_normal_count; ++i)
-      if (!finite(g.link_normals[i]) || norm(g.link_normals[i]) < 1e-9)
-         fail(GAZE_ERROR_INVALID_ARGUMENT, what + ": link normal " + std::to_string(i) + " is zero or not finite");
+      if (!finite(g.link_normals[i]) || std::fabs(norm(g.link_normals[i]) - 1.0) > kUnitTolerance)
+         fail(GAZE_ERROR_INVALID_ARGUMENT, what + ": link normal " + std::to_string(i) + " has length " +
+                                               std::to_string(norm(g.link_normals[i])) + ", expected a unit vector");
 }
 
 } // namespace gaze

@@ -9,8 +9,8 @@
 namespace gaze {
 
 /// @brief Throws GAZE_ERROR_INVALID_ARGUMENT naming `what` and the element: NULL with a count, an empty
-/// trajectory, a non-finite waypoint or joint, a negative or non-finite contact weight, a zero or
-/// non-finite normal, a non-finite link normal.
+/// trajectory, a non-finite waypoint or joint, a negative or non-finite contact weight, a contact or
+/// link normal that is not a finite unit vector.
 void check_grasp(const gaze_grasp_t &grasp, const std::string &what);
 
 } // namespace gaze

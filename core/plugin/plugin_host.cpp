@@ -5,11 +5,59 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <system_error>
 
 namespace gaze {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// The canonical path, so that two spellings of one file are one plugin.
+std::string file_key(const std::string &path) {
+   std::error_code ec;
+   const fs::path canonical = fs::weakly_canonical(path, ec);
+   return ec ? path : canonical.string();
+}
+
+/// The process's loaded plugin files, shared by every host: init once, deinit with the last user.
+std::shared_ptr<const PluginFile> acquire_plugin_file(const std::string &key, const std::string &path) {
+   static std::mutex mutex;
+   static std::map<std::string, std::weak_ptr<const PluginFile>> files;
+   std::lock_guard<std::mutex> lock(mutex);
+   if (auto it = files.find(key); it != files.end())
+      if (auto shared = it->second.lock()) return shared;
+   auto plugin = std::make_shared<const PluginFile>(path);
+   files[key] = plugin;
+   return plugin;
+}
+
+/// Collects refusals so that one bad file does not hide the others; throws them together at the end.
+class Refusals {
+public:
+   template <class Load>
+   size_t attempt(Logger &logger, Load &&load) {
+      try {
+         return load();
+      } catch (const Error &e) {
+         if (status_ == GAZE_OK) status_ = e.status();
+         messages_ += std::string(messages_.empty() ? "" : "\n") + e.what();
+         logger.log(GAZE_LOG_WARNING, "gaze", e.what());
+         return 0;
+      }
+   }
+   void throw_if_any() const {
+      if (status_ != GAZE_OK) fail(status_, messages_);
+   }
+
+private:
+   gaze_status_t status_ = GAZE_OK;
+   std::string messages_;
+};
+
+} // namespace
 
 PluginHost::PluginHost(std::shared_ptr<Logger> logger) : logger_(std::move(logger)) {}
 
@@ -36,39 +84,28 @@ size_t PluginHost::load(const std::string &path) {
    std::sort(files.begin(), files.end());
 
    size_t added = 0;
-   gaze_status_t first_status = GAZE_OK;
-   std::string messages;
-   for (const std::string &file : files) {
-      try {
-         added += load_file(file);
-      } catch (const Error &e) {
-         if (first_status == GAZE_OK) first_status = e.status();
-         messages += std::string(messages.empty() ? "" : "\n") + e.what();
-         logger_->log(GAZE_LOG_WARNING, "gaze", e.what());
-      }
-   }
-   if (first_status != GAZE_OK) fail(first_status, messages);
+   Refusals refusals;
+   for (const std::string &file : files) added += refusals.attempt(*logger_, [&] { return load_file(file); });
+   refusals.throw_if_any();
    return added;
 }
 
 size_t PluginHost::load_directories(const std::vector<std::string> &directories) {
    size_t added = 0;
+   Refusals refusals;
    std::error_code ec;
    for (const std::string &dir : directories)
-      if (fs::is_directory(dir, ec)) added += load(dir);
+      if (fs::is_directory(dir, ec)) added += refusals.attempt(*logger_, [&] { return load(dir); });
+   refusals.throw_if_any();
    return added;
 }
 
 size_t PluginHost::load_file(const std::string &path) {
-   std::error_code ec;
-   const fs::path canonical = fs::weakly_canonical(path, ec);
-   const std::string key = ec ? path : canonical.string();
-   for (const auto &plugin : plugins_) {
-      const fs::path other = fs::weakly_canonical(plugin->path(), ec);
-      if ((ec ? plugin->path() : other.string()) == key) return 0;
-   }
+   const std::string key = file_key(path);
+   for (const auto &plugin : plugins_)
+      if (file_key(plugin->path()) == key) return 0;
 
-   auto plugin = std::make_unique<PluginFile>(path);
+   std::shared_ptr<const PluginFile> plugin = acquire_plugin_file(key, path);
    for (const gaze_component_descriptor_t *d : plugin->descriptors())
       if (const ComponentRecord *existing = find(d->id))
          fail(GAZE_ERROR_LOAD, std::string("plugin ") + path + ": component id \"" + d->id +

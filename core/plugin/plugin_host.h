@@ -21,6 +21,10 @@ struct ComponentRecord {
 };
 
 /// @brief Loads plugin files and directories, keeps them loaded until destroyed, refuses duplicates.
+///
+/// A plugin file is loaded and initialised once per process however many hosts use it: hosts share
+/// it, and its `deinit` runs when the last one lets go (the entry's "called once" contract). Load
+/// and create from one thread at a time across the hosts of a process ([main-thread] in the ABI).
 class PluginHost {
 public:
    explicit PluginHost(std::shared_ptr<Logger> logger = std::make_shared<Logger>());
@@ -35,7 +39,8 @@ public:
    /// all the messages.
    size_t load(const std::string &path);
 
-   /// @brief Loads every existing directory of `directories`, skipping missing ones.
+   /// @brief Loads every existing directory of `directories`, skipping missing ones. A refusal in
+   /// one directory does not stop the others; afterwards the refusals are thrown together as in load().
    size_t load_directories(const std::vector<std::string> &directories);
 
    const std::vector<ComponentRecord> &components() const noexcept { return components_; }
@@ -53,7 +58,7 @@ private:
    size_t load_file(const std::string &path);
 
    std::shared_ptr<Logger> logger_;
-   std::vector<std::unique_ptr<PluginFile>> plugins_;
+   std::vector<std::shared_ptr<const PluginFile>> plugins_;
    std::vector<ComponentRecord> components_;
 };
 

@@ -31,7 +31,10 @@ SharedLibrary::SharedLibrary(const std::string &path) : path_(path) {
                                 "gaze_add_plugin() or `-shared`");
    dlerror();
    // RTLD_NOW: an undefined symbol is refused here, not found later in the middle of a trial.
-   handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+   // dlopen searches the library path for a name without a slash; a plugin path always names a file,
+   // the one stat() found above.
+   const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+   handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
    if (!handle_) {
       const char *raw = dlerror();
       const std::string reason = raw ? raw : "unknown dlopen error";

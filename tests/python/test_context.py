@@ -1,8 +1,13 @@
 """Context and Component against the real libgaze.so and the build's plugins."""
 
+import contextlib
 import gc
+import io
 import json
 import os
+import subprocess
+import sys
+import textwrap
 import unittest
 import weakref
 from pathlib import Path
@@ -22,7 +27,7 @@ def plugin_dir():
 
 class ContextTest(unittest.TestCase):
     def setUp(self):
-        self.ctx = gaze.Context()
+        self.ctx = gaze.Context(load_default=False)
         self.addCleanup(self.ctx.close)
 
     def test_starts_empty(self):
@@ -72,11 +77,20 @@ class ContextTest(unittest.TestCase):
         self.ctx.load_default_plugins()
         self.assertIn(RANDOM, [c.id for c in self.ctx.components()])
 
-    def test_load_default_in_constructor(self):
-        with gaze.Context(load_default=True) as ctx:
+    def test_constructor_loads_the_search_path_by_default(self):
+        with gaze.Context() as ctx:
             self.assertIn(RANDOM, [c.id for c in ctx.components()])
-        with gaze.Context(plugins=plugin_dir()) as ctx:
+        with gaze.Context(load_default=False, plugins=plugin_dir()) as ctx:
             self.assertIn(RANDOM, [c.id for c in ctx.components()])
+        with gaze.Context(load_default=False, plugins=[plugin_dir()]) as ctx:
+            self.assertIn(RANDOM, [c.id for c in ctx.components()])
+
+    def test_loading_twice_adds_nothing(self):
+        first = self.ctx.load_plugins(plugin_dir())
+        self.ctx.load_default_plugins()
+        self.ctx.load_plugins(plugin_dir())
+        self.assertEqual(self.ctx.component_count, first)
+        self.assertEqual(len({c.id for c in self.ctx.components()}), first)
 
     def test_unknown_component_id(self):
         self.ctx.load_plugins(plugin_dir())
@@ -121,7 +135,7 @@ class ContextTest(unittest.TestCase):
 
 class LifetimeTest(unittest.TestCase):
     def setUp(self):
-        self.ctx = gaze.Context(plugins=plugin_dir())
+        self.ctx = gaze.Context(load_default=False, plugins=plugin_dir())
         self.addCleanup(self.ctx.close)
 
     def test_use_after_close_raises_state_error(self):
@@ -188,6 +202,23 @@ class LifetimeTest(unittest.TestCase):
         gc.collect()
         self.assertEqual(len(self.ctx._components), 0)
 
+    def test_objects_left_open_at_exit_are_finalized_cleanly(self):
+        script = textwrap.dedent("""
+            import gaze
+            ctx = gaze.Context(load_default=False, plugins=%r, log=lambda *a: None)
+            utility = ctx.create("gaze.utility.random")
+            other = gaze.Context(load_default=False, plugins=%r).create("gaze.utility.random")
+            scores = other.evaluate(gaze.hemisphere_views())
+            cycle = [ctx, utility]
+            cycle.append(cycle)
+            print(len(scores))
+            """) % (plugin_dir(), plugin_dir())
+        env = dict(os.environ, PYTHONPATH=str(REPO / "bindings" / "python"))
+        result = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                                text=True, timeout=120)
+        self.assertEqual((result.returncode, result.stdout.strip()), (0, "34"), result.stderr)
+        self.assertEqual(result.stderr, "")
+
     def test_components_cannot_be_constructed_directly(self):
         with self.assertRaises(TypeError):
             gaze.Utility()
@@ -201,20 +232,34 @@ class LogTest(unittest.TestCase):
             received.append((severity, source, message))
             raise RuntimeError("a broken log callback")
 
-        with gaze.Context(log=log, log_level=gaze.LogSeverity.DEBUG) as ctx:
-            ctx.load_plugins(plugin_dir())
-            with self.assertRaises(gaze.GazeError):
-                ctx.load_plugins(os.path.join(plugin_dir(), "no-such-plugin-dir"))
-            ctx.create(RANDOM).evaluate(gaze.hemisphere_views())
-            ctx.set_log(None)
-            ctx.set_log(log, gaze.LogSeverity.ERROR)
+        stderr = io.StringIO()
+        with contextlib.redirect_stderr(stderr):
+            with gaze.Context(load_default=False, log=log,
+                              log_level=gaze.LogSeverity.DEBUG) as ctx:
+                ctx.load_plugins(plugin_dir())
+                with self.assertRaises(gaze.GazeError):
+                    ctx.load_plugins(os.path.join(plugin_dir(), "no-such-plugin-dir"))
+                ctx.create(RANDOM).evaluate(gaze.hemisphere_views())
+                ctx.set_log(None)
+                ctx.set_log(log, gaze.LogSeverity.ERROR)
+        # Loading a plugin is logged at DEBUG, naming the file.
+        self.assertTrue(any("utility_random" in message for _, _, message in received), received)
+        self.assertIn("exception in the log callback", stderr.getvalue())
+        self.assertIn("a broken log callback", stderr.getvalue())
         for severity, source, message in received:
             self.assertIsInstance(severity, int)
             self.assertIsInstance(source, str)
             self.assertIsInstance(message, str)
 
+    def test_level_filters_and_none_restores_stderr(self):
+        received = []
+        with gaze.Context(load_default=False, log=lambda *a: received.append(a),
+                          log_level=gaze.LogSeverity.ERROR) as ctx:
+            ctx.load_plugins(plugin_dir())
+        self.assertTrue(all(a[0] >= gaze.LogSeverity.ERROR for a in received), received)
+
     def test_log_must_be_callable(self):
-        with gaze.Context() as ctx:
+        with gaze.Context(load_default=False) as ctx:
             with self.assertRaises(gaze.InvalidArgumentError):
                 ctx.set_log(42)
 

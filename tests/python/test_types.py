@@ -1,4 +1,4 @@
-"""The ctypes structs match the C headers: every size and field offset, as a C compiler sees them."""
+"""The ctypes structs match the C headers: every size and offset, as a C compiler sees them."""
 
 import ctypes
 import os

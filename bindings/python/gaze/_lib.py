@@ -7,7 +7,8 @@ usable; the first call that needs C raises :class:`gaze.LibraryError` (an Import
 library cannot be found.
 
 Lookup order: the file named by GAZE_LIBRARY; in a source checkout, <repo>/build/lib/libgaze.so
-(found relative to this file); then the system's ``find_library("gaze")`` and ``libgaze.so.0``.
+(found relative to this file); in an install, <prefix>/lib/libgaze.so.0 beside
+<prefix>/share/gaze/python/gaze; then the system's ``find_library("gaze")`` and ``libgaze.so.0``.
 """
 
 import ctypes
@@ -90,6 +91,12 @@ def _checkout_library():
     return here.parent.parent.parent / "build" / "lib" / "libgaze.so"
 
 
+def _installed_library():
+    """<prefix>/lib/libgaze.so.0 when this file sits in an install, <prefix>/share/gaze/python/gaze."""
+    here = Path(__file__).resolve().parent
+    return here.parent.parent.parent.parent / "lib" / SONAME
+
+
 def _build_hint():
     repo = _checkout_library().parent.parent.parent
     return ("Build it with `make` in %s (or `cmake -S %s -B %s/build && cmake --build %s/build`), "
@@ -107,9 +114,8 @@ def _open():
     if env:
         if not os.path.isfile(env):
             raise LibraryError(
-                "GAZE_LIBRARY=%s: no such file. Point GAZE_LIBRARY at libgaze.so (e.g. "
-                "<repo>/build/lib/libgaze.so) or unset it. %s" % (env, _build_hint()),
-                path=env)
+                "GAZE_LIBRARY=%s: no such file. Point it at a built libgaze.so (%s) or unset "
+                "it. %s" % (env, _checkout_library(), _build_hint()), path=env)
         try:
             return ctypes.CDLL(env), env
         except OSError as e:
@@ -125,6 +131,14 @@ def _open():
                                path=str(candidate)) from e
     tried.append("%s (no such file)" % candidate)
 
+    installed = _installed_library()
+    if installed.is_file():
+        try:
+            return ctypes.CDLL(str(installed)), str(installed)
+        except OSError as e:
+            raise LibraryError("%s cannot be loaded: %s" % (installed, e), path=str(installed)) from e
+    tried.append("%s (no such file)" % installed)
+
     names = []
     found = ctypes.util.find_library("gaze")
     if found:
@@ -138,7 +152,8 @@ def _open():
             return ctypes.CDLL(name), name
         except OSError as e:
             tried.append("%s (%s)" % (name, e))
-    raise LibraryError("libgaze.so not found; looked at: %s. %s" % ("; ".join(tried), _build_hint()))
+    raise LibraryError("libgaze.so not found; looked at: %s. %s"
+                       % ("; ".join(tried), _build_hint()))
 
 
 def _bind(cdll, path, name, argtypes, restype, errcheck):
@@ -147,7 +162,8 @@ def _bind(cdll, path, name, argtypes, restype, errcheck):
     except AttributeError:
         raise LibraryError(
             "%s has no function %s: this gaze package needs %s (library release 0.1.x); "
-            "rebuild libgaze.so or point GAZE_LIBRARY at a matching one." % (path, name, _expected()),
+            "rebuild libgaze.so or point GAZE_LIBRARY at a matching one."
+            % (path, name, _expected()),
             name=name, path=path) from None
     func.argtypes = argtypes
     func.restype = restype

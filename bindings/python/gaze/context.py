@@ -63,7 +63,8 @@ def _c_path(path, what="path"):
     try:
         return _c_string(os.fsencode(os.fspath(path)), what)
     except TypeError:
-        raise InvalidArgumentError("%s must be a path, got %s" % (what, type(path).__name__)) from None
+        raise InvalidArgumentError("%s must be a path, got %s"
+                                   % (what, type(path).__name__)) from None
 
 
 def _uint(value, bits, what):
@@ -124,20 +125,22 @@ class ComponentDescriptor:
 
 class _ContextState:
     """What the finalizers of a context and its components share: the C handle, and the log
-    callback that must outlive it. `handle` is None once the context is destroyed."""
+    callbacks that must outlive it. `handle` is None once the context is destroyed."""
 
-    __slots__ = ("handle", "log_callback")
+    __slots__ = ("handle", "log_callbacks")
 
     def __init__(self):
         self.handle = None
-        self.log_callback = None
+        # Every callback ever registered stays alive until the context is destroyed: another
+        # thread may still be inside a replaced one, and plugins log while they unload.
+        self.log_callbacks = []
 
 
 def _destroy_context(lib, state):
     handle, state.handle = state.handle, None
     if handle:
         lib.gaze_context_destroy(handle)  # destroys its remaining instances too
-    state.log_callback = None  # only now: plugins may log while they unload
+    state.log_callbacks = []
 
 
 def _destroy_instance(lib, handle, context_state):
@@ -149,13 +152,14 @@ def _destroy_instance(lib, handle, context_state):
 class Context:
     """A set of loaded plugins and the components created from them (gaze_context_t).
 
-    ``Context()`` starts empty; ``load_default=True`` loads the plugin search path
-    (GAZE_PLUGIN_PATH, then the plugin directory beside libgaze.so), and ``plugins`` is a path or a
-    list of paths to load. ``log`` is a callable ``log(severity, source, message)`` that receives
-    the library's and the plugins' messages of severity >= ``log_level`` instead of standard error.
+    ``Context()`` loads the plugin search path (GAZE_PLUGIN_PATH, then the plugin directory beside
+    libgaze.so, then the install's; see `plugin_search_path`); ``load_default=False`` starts empty.
+    ``plugins`` is a path or a list of paths to load as well (a file loaded twice is loaded once).
+    ``log`` is a callable ``log(severity, source, message)`` that receives the library's and the
+    plugins' messages of severity >= ``log_level`` instead of standard error.
     """
 
-    def __init__(self, *, load_default=False, plugins=None, log=None, log_level=LogSeverity.INFO):
+    def __init__(self, *, load_default=True, plugins=None, log=None, log_level=LogSeverity.INFO):
         self._lib = _lib.lib()
         self._state = _ContextState()
         self._components = weakref.WeakSet()
@@ -247,10 +251,13 @@ class Context:
 
     def component(self, component_id):
         """The descriptor of `component_id`; NotFoundError when no plugin provides it."""
-        for descriptor in self.components():
+        components = self.components()
+        for descriptor in components:
             if descriptor.id == component_id:
                 return descriptor
-        raise NotFoundError("no loaded plugin provides component %r" % (component_id,))
+        raise NotFoundError("no component %r is loaded (loaded: %s); load its plugin first or "
+                            "check GAZE_PLUGIN_PATH" % (component_id, ", ".join(
+                                c.id for c in components) or "none"))
 
     # -- instances -----------------------------------------------------------------------------
     def create(self, component_id, config=None):
@@ -289,18 +296,19 @@ class Context:
         reported on standard error; they never reach C. The callback may be called from any
         thread."""
         handle = self._handle()
-        level = LogSeverity(int(level))
+        try:
+            level = LogSeverity(int(level))
+        except (TypeError, ValueError):
+            raise InvalidArgumentError("log level must be a gaze.LogSeverity, got %r"
+                                       % (level,)) from None
         if log is None:
             self._lib.gaze_context_set_log(handle, T.gaze_log_callback_t(), None, level)
-            self._state.log_callback = None
             return
         if not callable(log):
             raise InvalidArgumentError("log must be callable or None, got %r" % (log,))
 
         def trampoline(user_data, severity, source, message):
             try:
-                if severity < level:
-                    return
                 try:
                     sev = LogSeverity(severity)
                 except ValueError:
@@ -314,19 +322,12 @@ class Context:
                     pass
 
         callback = T.gaze_log_callback_t(trampoline)
-        previous = self._state.log_callback
-        self._state.log_callback = callback  # kept alive as long as the C context
-        try:
-            self._lib.gaze_context_set_log(handle, callback, None, level)
-        except BaseException:
-            self._state.log_callback = previous
-            raise
+        self._state.log_callbacks.append(callback)  # kept alive as long as the C context
+        self._lib.gaze_context_set_log(handle, callback, None, level)
 
 
 class Component:
     """A live component (gaze_instance_t). Keeps its Context alive; closed by Context.close()."""
-
-    kind = None
 
     def __init__(self, *args, **kwargs):
         raise TypeError("components are created with Context.create(id, config)")
@@ -350,6 +351,10 @@ class Component:
     @property
     def id(self):
         return self.descriptor.id
+
+    @property
+    def kind(self):
+        return self.descriptor.kind
 
     @property
     def closed(self):
@@ -490,8 +495,6 @@ def _intrinsics(value):
 class Utility(Component):
     """A view utility u(ξ): scores every view of a candidate set."""
 
-    kind = "utility"
-
     def evaluate(self, views, visited=(), seed=0, grasp=None, intrinsics=None, *,
                  contact_quality=None):
         """One float per view of `views`, higher is better (gaze_utility_evaluate).
@@ -499,9 +502,9 @@ class Utility(Component):
         `views`: gaze.View objects (their `index` must equal their position), gaze.Pose objects
         or (position, quaternion xyzw) pairs, or an N x 7 float64 buffer. `visited`: positions in
         `views` already visited (V). `grasp`: a gaze_grasp_t (τ) or None; `contact_quality`: z_i
-        per contact, or None. `intrinsics`: a gaze_intrinsics_t, a dict of its fields, or None
-        for the default camera. The library checks the poses (finite, unit quaternion) and the
-        visited positions, and checks the plugin's answer.
+        per contact of `grasp`, or None. `intrinsics`: a gaze_intrinsics_t, a dict of its fields,
+        or None for the default camera. The library checks the poses (finite, unit quaternion)
+        and the visited positions, and checks the plugin's answer.
         """
         handle = self._handle()
         view_array = _views_array(views)
@@ -509,7 +512,7 @@ class Utility(Component):
         request = T.gaze_utility_request_t()
         request.views = ctypes.cast(view_array, ctypes.POINTER(T.gaze_view_t))
         request.view_count = len(view_array)
-        keep = [view_array]
+        keep = [view_array]  # everything the request points to, alive until C returns
         if visited:
             visited_array = (c_uint32 * len(visited))(*visited)
             keep.append(visited_array)
@@ -523,7 +526,17 @@ class Utility(Component):
                 raise InvalidArgumentError("grasp must be a gaze_grasp_t or None, got %r"
                                            % (grasp,))
         if contact_quality is not None:
-            values = [float(z) for z in contact_quality]
+            try:
+                values = [float(z) for z in contact_quality]
+            except (TypeError, ValueError):
+                raise InvalidArgumentError("contact_quality must be numbers, got %r"
+                                           % (contact_quality,)) from None
+            # C reads one z_i per contact of the grasp: the lengths must agree.
+            if grasp is None or len(values) != grasp.contact_count:
+                raise InvalidArgumentError(
+                    "contact_quality needs a grasp and one value per contact: got %d value(s) "
+                    "for %s" % (len(values), "no grasp" if grasp is None else
+                                "%d contact(s)" % grasp.contact_count))
             quality_array = (c_double * len(values))(*values)
             keep.append(quality_array)
             request.contact_quality = ctypes.cast(quality_array, ctypes.POINTER(c_double))
@@ -531,6 +544,7 @@ class Utility(Component):
         request.seed = _uint(seed, 64, "seed")
         scores = (c_double * len(view_array))()
         self._lib.gaze_utility_evaluate(handle, byref(request), scores, len(view_array))
+        del keep
         return list(scores)
 
 

@@ -43,7 +43,10 @@ typedef struct gaze_param_descriptor {
 } gaze_param_descriptor_t;
 
 /** Describes one component a factory can create. Owned by the plugin, valid from `init` of the
- *  entry until `deinit`. */
+ *  entry until `deinit`. The host refuses a plugin whose descriptor breaks these rules: version
+ *  compatible; a known kind; `id` reverse-DNS in lower case (labels of [a-z0-9_-], at least two);
+ *  `name` and `version` non-empty; `description` not NULL; `vendor` may be NULL; `features`
+ *  NULL-terminated within 64 entries; params well-formed (named, unique, defaults that fit). */
 typedef struct gaze_component_descriptor {
    gaze_version_t abi_version;
    gaze_component_kind_t kind;

@@ -20,7 +20,8 @@ extern "C" {
 typedef struct gaze_plugin_entry {
    gaze_version_t abi_version; /**< GAZE_ABI_VERSION_INIT */
 
-   /** Called once after loading, before anything else. `plugin_path` is the file's path, valid
+   /** Called once per process after loading, before anything else (the gaze host shares one loaded
+    *  plugin file among all its contexts). `plugin_path` is the file's path, valid
     *  during the call. Returns GAZE_OK, or an error with `message` filled; the host then unloads
     *  the plugin without calling deinit.
     *  [main-thread] */

@@ -20,8 +20,10 @@ typedef struct gaze_plugin_factory {
    const gaze_component_descriptor_t *(*get_component_descriptor)(
       const struct gaze_plugin_factory *factory, uint32_t index);
 
-   /** Creates component `component_id` with `config_json` (a JSON object, already checked by the
-    *  host against the descriptor's params; "{}" for defaults). `host` is the instance's own host
+   /** Creates component `component_id` with `config_json`, a JSON object. The gaze host checks it
+    *  against the descriptor's params first and passes every param, defaults filled in; other hosts
+    *  (the validator's raw checks) may pass "{}" or malformed text, which the component must refuse
+    *  or complete without crashing. `host` is the instance's own host
     *  table, valid until the component's destroy. On GAZE_OK `*component` receives the new
     *  instance; on failure it is left NULL and `message` says why (unknown id: GAZE_ERROR_NOT_FOUND;
     *  bad config: GAZE_ERROR_CONFIG naming the key).

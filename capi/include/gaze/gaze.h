@@ -4,7 +4,8 @@
  * Handles are opaque and have create/destroy pairs. Every fallible function returns a
  * gaze_status_t; on failure gaze_last_error() says what went wrong, naming the argument, file, key or
  * plugin. No C++ exception leaves any function. A handle is used by one thread at a time unless a
- * function says otherwise. Strings the library returns are owned by the object they came from. */
+ * function says otherwise; different handles may be used from different threads at once. Functions
+ * that cannot fail (counts, names) return 0 or "" for a NULL handle. Strings the library returns are owned by the object they came from. */
 #ifndef GAZE_H
 #define GAZE_H
 
@@ -53,7 +54,8 @@ GAZE_API gaze_status_t gaze_context_create(gaze_context_t **context);
 GAZE_API void gaze_context_destroy(gaze_context_t *context);
 
 /** Loads the plugin file `path`, or every `*.so` directly inside the directory `path`. Adds the
- *  number of components registered to `*component_count` when it is not NULL. A file that is refused
+ *  number of components registered to `*component_count` when it is not NULL, also when a directory
+ *  load fails in part. A file this context already loaded is skipped (GAZE_OK, 0 components). A file that is refused
  *  (not a shared object, no entry symbol, undefined symbols, ABI mismatch, duplicate component id,
  *  init failing) fails the call with a message naming the file and the fix; in a directory, the
  *  other files still load and the message lists every refusal. */
@@ -70,9 +72,11 @@ GAZE_API gaze_status_t gaze_context_load_default_plugins(gaze_context_t *context
  *  the context, valid until the next call of this function or the context's destruction. */
 GAZE_API const char *gaze_context_plugin_search_path(gaze_context_t *context);
 
-/** Routes log messages (the host's and the plugins') to `callback`, or, with NULL, to standard
- *  error for severity ≥ `min_severity`. The callback may be called from any thread, concurrently;
- *  its strings are valid during the call. */
+/** Routes log messages (the host's and the plugins') of severity ≥ `min_severity` to `callback`,
+ *  or, with NULL, to standard error. The default is standard error from GAZE_LOG_WARNING on. The
+ *  callback may be called from any thread, concurrently, until this function replaces it or the
+ *  context is destroyed (plugins may still log while they are destroyed); its strings are valid
+ *  during the call. */
 typedef void (*gaze_log_callback_t)(void *user_data, gaze_log_severity_t severity,
                                     const char *source, const char *message);
 GAZE_API gaze_status_t gaze_context_set_log(gaze_context_t *context, gaze_log_callback_t callback,
@@ -127,8 +131,8 @@ typedef struct gaze_utility_request {
    uint32_t visited_count;
    const uint32_t *visited;         /**< V as positions in `views`; NULL when visited_count is 0 */
    const gaze_grasp_t *grasp;       /**< τ with contacts and F_τ, or NULL */
-   const double *contact_quality;   /**< z_i per contact, or NULL */
-   const gaze_world_t *world;       /**< or NULL */
+   const double *contact_quality;   /**< z_i, `grasp->contact_count` entries; or NULL */
+   const gaze_world_t *world;       /**< NULL: world handles come with the world model */
    gaze_intrinsics_t intrinsics;    /**< the camera; width 0 means the Carmine 1.09 default */
    uint64_t seed;
 } gaze_utility_request_t;

@@ -20,7 +20,7 @@ typedef struct gaze_utility_query {
    uint32_t visited_count;
    const uint32_t *visited;         /**< V: positions in `views`, in visiting order; NULL when 0 */
    const gaze_grasp_t *grasp;       /**< τ with its contacts C and link normals F_τ; or NULL */
-   const double *contact_quality;   /**< z_i per contact of `grasp` (Eq. 3), or NULL: compute from V */
+   const double *contact_quality;   /**< z_i (Eq. 3), `grasp->contact_count` entries; or NULL: compute from V */
    gaze_intrinsics_t intrinsics;    /**< the camera whose frustum the views use */
    uint64_t seed;                   /**< for any random choice; same seed, same scores */
 } gaze_utility_query_t;

@@ -1,0 +1,41 @@
+# Front door. `make run`: install what is missing, build Release into build/, run the main job.
+# `make test`: the same, then the whole suite through CTest.
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+JOBS ?= $(shell nproc)
+PYTHON ?= python3
+
+.PHONY: all deps build run test test-sanitize bench install clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	$(PYTHON) scripts/demo.py
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# ASan + UBSan (float-cast-overflow included, no recovery) build of the whole suite.
+test-sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAZE_SANITIZE=ON -DGAZE_BUILD_BENCH=OFF
+	cmake --build $(ASAN_BUILD) -j$(JOBS)
+	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j$(JOBS)
+
+bench: build
+	cmake --build $(BUILD) --target gaze_benchmarks -j$(JOBS)
+	$(PYTHON) bench/run_all.py $(BUILD)/bench
+
+install: build
+	cmake --install $(BUILD) $(if $(PREFIX),--prefix $(PREFIX))
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)

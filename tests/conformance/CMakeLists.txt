@@ -1,0 +1,25 @@
+# Conformance: the host against each broken fixture (tests/fixtures), and gaze-validate on each
+# fixture and on the real plugins. Paths come from generator expressions, never from the source tree.
+set(GAZE_CONFORMANCE_DEFINITIONS
+  GAZE_FIXTURE_DIR="$<TARGET_FILE_DIR:fixture_good>"
+  GAZE_RANDOM_PLUGIN="$<TARGET_FILE:gaze_utility_random>"
+  GAZE_VALIDATE="$<TARGET_FILE:gaze-validate>")
+
+add_executable(gaze_conformance_host_tests host_refusal_test.cpp host_fault_test.cpp fixture_paths.h)
+target_link_libraries(gaze_conformance_host_tests PRIVATE gaze_core GTest::gtest_main)
+target_compile_definitions(gaze_conformance_host_tests PRIVATE ${GAZE_CONFORMANCE_DEFINITIONS})
+add_dependencies(gaze_conformance_host_tests gaze_fixtures gaze_utility_random)
+gtest_discover_tests(gaze_conformance_host_tests
+  TEST_PREFIX "conformance.host."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS conformance)
+
+add_executable(gaze_conformance_validator_tests validator_test.cpp fixture_paths.h)
+target_link_libraries(gaze_conformance_validator_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(gaze_conformance_validator_tests PRIVATE ${GAZE_CONFORMANCE_DEFINITIONS})
+add_dependencies(gaze_conformance_validator_tests gaze_fixtures gaze_utility_random gaze-validate)
+gtest_discover_tests(gaze_conformance_validator_tests
+  TEST_PREFIX "conformance.validator."
+  NO_PRETTY_VALUES
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS conformance TIMEOUT 300)

@@ -1,0 +1,21 @@
+#pragma once
+/// @file fixture_paths.h
+/// @brief Where the conformance tests find the fixtures, the real plugin and gaze-validate (set by CMake).
+
+#include <string>
+
+namespace gaze::test {
+
+/// @brief The built fixture `name`, e.g. fixture("fixture_returns_nan") → ".../libfixture_returns_nan.so".
+inline std::string fixture(const std::string &name) { return std::string(GAZE_FIXTURE_DIR) + "/lib" + name + ".so"; }
+
+/// @brief The directory holding every fixture (good and broken).
+inline std::string fixture_dir() { return GAZE_FIXTURE_DIR; }
+
+/// @brief The real random utility plugin of plugins/utility-random.
+inline std::string random_plugin() { return GAZE_RANDOM_PLUGIN; }
+
+/// @brief The gaze-validate program.
+inline std::string validate_program() { return GAZE_VALIDATE; }
+
+} // namespace gaze::test
