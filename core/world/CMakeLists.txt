@@ -1,0 +1,6 @@
+# The world model Λ: sources of gaze_core in core/world/.
+
+# Occupancy math (SPEC.md Eqs. 7–16): sensor model, entropy, information gain, collision terms.
+# Header-mostly (the per-voxel functions are inline); no dependency beyond the ABI headers.
+target_sources(gaze_core PRIVATE
+  occupancy_math.cpp)

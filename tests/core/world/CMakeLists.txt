@@ -1,0 +1,5 @@
+# Tests of core/world/.
+
+# Occupancy math (SPEC.md Eqs. 7–16 and its reference values).
+target_sources(gaze_core_tests PRIVATE
+  test_occupancy_math.cpp)
