@@ -123,8 +123,10 @@ read -r -a SAN <<< "$SANITIZE"
 "$CC_BIN" -std=c11 -Wall -Wextra -Wpedantic -Werror "${SAN[@]}" "${PC_CFLAGS[@]}" \
    "$SRC/tests/install/load_example.c" -o "$WORK/load_example" "${PC_LIBS[@]}" -Wl,-rpath,"$PREFIX/lib" \
    || die "compile load_example.c against the install"
-ldd "$WORK/load_example" | grep -q "libgaze.so.0 => $PREFIX/lib/libgaze.so.0" \
-   || die "load_example does not use the installed libgaze: $(ldd "$WORK/load_example" | grep gaze)"
+# Capture first: `ldd | grep -q` under pipefail fails whenever grep exits before ldd has written all.
+linked=$(ldd "$WORK/load_example")
+[[ "$linked" == *"libgaze.so.0 => $PREFIX/lib/libgaze.so.0"* ]] \
+   || die "load_example does not use the installed libgaze: $(grep gaze <<< "$linked")"
 "$WORK/load_example" "$C_PLUGIN" "$VERSION" || die "load_example"
 
 step "5. the installed Python package"
