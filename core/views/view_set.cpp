@@ -191,7 +191,9 @@ HemisphereParameters hemisphere_parameters_from_json(const nlohmann::json &confi
       for (size_t s = 0; s < counts.size(); ++s) {
          const nlohmann::json &c = counts[s];
          // JSON integers only: 17.0 or -1 is a mistake worth reporting, not rounding.
-         if (!c.is_number_unsigned() || c.get<uint64_t>() > kMaxViews)
+         // nlohmann keeps integers built in C++ as signed: accept those that are non-negative too.
+         const bool whole = c.is_number_unsigned() || (c.is_number_integer() && c.get<int64_t>() >= 0);
+         if (!whole || c.get<uint64_t>() > kMaxViews)
             config_error(indexed(what + ".counts", s),
                          "expected a view count, an integer in [1, " + std::to_string(kMaxViews) + "], got " + c.dump());
          p.counts.push_back(c.get<uint32_t>());

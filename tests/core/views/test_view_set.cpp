@@ -280,6 +280,16 @@ TEST(HemisphereViews, ParametersFromJson) {
    EXPECT_EQ(written.size(), 7u);
 }
 
+TEST(HemisphereViews, ParametersFromJsonBuiltInCppAcceptSignedIntegers) {
+   const nlohmann::json built = {{"counts", {12, 5}}};  // nlohmann stores these as signed integers
+   const HemisphereParameters p = hemisphere_parameters_from_json(built);
+   ASSERT_EQ(p.counts.size(), 2u);
+   EXPECT_EQ(p.counts[0], 12u);
+   EXPECT_EQ(p.counts[1], 5u);
+   EXPECT_TRUE(test::throws_error(GAZE_ERROR_CONFIG, {"counts[0]"},
+                                  [] { hemisphere_parameters_from_json(nlohmann::json{{"counts", {-3, 5}}}); }));
+}
+
 TEST(HemisphereViews, ParametersFromJsonRefuseMistakesNamingTheKey) {
    auto refused = [](const char *text, std::initializer_list<const char *> fragments) {
       return test::throws_error(GAZE_ERROR_CONFIG, fragments,
