@@ -11,6 +11,9 @@ if(GAZE_SANITIZE)
   set(GAZE_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
   add_compile_options(${GAZE_SANITIZER_FLAGS})
+  # GCC's maybe-uninitialized analysis reports false positives in libstdc++ (std::regex's
+  # std::function) once ASan instruments it; the Release build keeps the warning as an error.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(${GAZE_SANITIZER_FLAGS})
   # Python is not sanitized: its tests preload the ASan runtime.
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
