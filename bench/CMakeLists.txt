@@ -13,3 +13,13 @@ gaze_add_bench(bench_utility_call bench_utility_call.cpp)
 target_link_libraries(bench_utility_call PRIVATE gaze ${CMAKE_DL_LIBS})
 target_compile_definitions(bench_utility_call PRIVATE GAZE_BENCH_PLUGIN="$<TARGET_FILE:gaze_utility_random>")
 add_dependencies(bench_utility_call gaze_utility_random)
+
+gaze_add_bench(bench_integrate bench_integrate.cpp)
+target_link_libraries(bench_integrate PRIVATE gaze_core)
+
+gaze_add_bench(bench_visibility bench_visibility.cpp)
+target_link_libraries(bench_visibility PRIVATE gaze_core)
+
+gaze_add_bench(bench_swept_volume bench_swept_volume.cpp)
+target_link_libraries(bench_swept_volume PRIVATE gaze_core)
+target_compile_definitions(bench_swept_volume PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")

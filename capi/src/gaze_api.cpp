@@ -6,6 +6,10 @@
 #include "core/plugin/plugin_host.h"
 #include "core/plugin/search_path.h"
 #include "core/plugin/utility_call.h"
+#include "core/world/world.h"
+#include "core/world/world_files.h"
+
+#include <nlohmann/json.hpp>
 
 #include <gaze/ext/utility.h>
 
@@ -20,6 +24,12 @@ struct gaze_context {
    gaze::PluginHost host;
    std::set<gaze_instance *> instances;  ///< alive; destroyed with the context
    std::string search_path;
+};
+
+struct gaze_world {
+   std::unique_ptr<gaze::World> world;
+   std::string config_json;
+   std::string last_report = "{}";
 };
 
 struct gaze_instance {
@@ -179,15 +189,109 @@ GAZE_API const char *gaze_instance_config(const gaze_instance_t *instance) {
    return instance && instance->component ? instance->component->config_json().c_str() : "";
 }
 
+GAZE_API gaze_status_t gaze_world_create(const char *config_json, gaze_world_t **world) {
+   return guarded([&] {
+      require(world, "world");
+      *world = nullptr;
+      nlohmann::json config = nlohmann::json::object();
+      if (config_json && *config_json) {
+         config = nlohmann::json::parse(config_json, nullptr, false);
+         if (config.is_discarded()) gaze::fail(GAZE_ERROR_CONFIG, "world config is not valid JSON");
+      }
+      auto created = std::make_unique<gaze_world>();
+      const gaze::WorldConfig parsed = gaze::world_config_from_json(config);
+      created->world = std::make_unique<gaze::World>(parsed);
+      created->config_json = gaze::world_config_to_json(parsed).dump();
+      *world = created.release();
+   });
+}
+
+GAZE_API void gaze_world_destroy(gaze_world_t *world) {
+   if (!world) return;
+   guarded([&] { delete world; });
+}
+
+GAZE_API const char *gaze_world_config(const gaze_world_t *world) { return world ? world->config_json.c_str() : ""; }
+
+namespace {
+
+gaze_world_t *checked_world(gaze_world_t *world) {
+   require(world, "world");
+   return world;
+}
+
+void record_report(gaze_world_t *world, const gaze::IntegrationReport &r) {
+   world->last_report = nlohmann::json{{"frame", r.frame},
+                                       {"map",
+                                        {{"rays", r.map.rays},
+                                         {"truncated_rays", r.map.truncated_rays},
+                                         {"dropped", r.map.dropped},
+                                         {"free_voxels", r.map.free_voxels},
+                                         {"occupied_voxels", r.map.occupied_voxels},
+                                         {"voxels_outside_volume", r.map.voxels_outside_volume}}},
+                                       {"segmentation", gaze::segmentation_report_to_json(r.segmentation)}}
+                           .dump();
+}
+
+} // namespace
+
+GAZE_API gaze_status_t gaze_world_integrate_depth(gaze_world_t *world, const gaze_depth_frame_t *frame) {
+   return guarded([&] {
+      require(frame, "frame");
+      record_report(world, checked_world(world)->world->integrate_depth(*frame));
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_integrate_cloud(gaze_world_t *world, const gaze_cloud_t *cloud) {
+   return guarded([&] {
+      require(cloud, "cloud");
+      record_report(world, checked_world(world)->world->integrate_cloud(*cloud));
+   });
+}
+
+GAZE_API const char *gaze_world_last_report(const gaze_world_t *world) { return world ? world->last_report.c_str() : ""; }
+
+GAZE_API gaze_status_t gaze_world_info(const gaze_world_t *world, gaze_world_info_t *info) {
+   return guarded([&] {
+      require(world, "world");
+      require(info, "info");
+      *info = world->world->info();
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_visible_set(const gaze_world_t *world, const gaze_visibility_query_t *query,
+                                              gaze_visibility_summary_t *summaries) {
+   return guarded([&] {
+      require(world, "world");
+      require(query, "query");
+      if (query->view_count > 0) require(summaries, "summaries");
+      world->world->visible_set(*query, nullptr, summaries);
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_occupancy(const gaze_world_t *world, const gaze_vec3_t *points, uint64_t count,
+                                            float *log_odds, gaze_voxel_class_t *classes) {
+   return guarded([&] {
+      require(world, "world");
+      world->world->occupancy(points, count, log_odds, classes);
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_save(const gaze_world_t *world, const char *path) {
+   return guarded([&] {
+      require(world, "world");
+      require(path, "path");
+      gaze::save_world_file(*world->world, path);
+   });
+}
+
 GAZE_API gaze_status_t gaze_utility_evaluate(gaze_instance_t *instance, const gaze_utility_request_t *request,
                                              double *scores, uint32_t score_capacity) {
    return guarded([&] {
       checked(instance);
       require(request, "request");
-      if (request->world)
-         gaze::fail(GAZE_ERROR_NOT_AVAILABLE, "request.world: this gaze has no world model yet; pass NULL");
       gaze_utility_query_t query{};
-      query.world = nullptr;
+      query.world = request->world ? gaze::world_ref(*request->world->world) : nullptr;
       query.views = request->views;
       query.view_count = request->view_count;
       query.visited_count = request->visited_count;

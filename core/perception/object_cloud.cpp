@@ -39,7 +39,7 @@ uint32_t view_seed(uint64_t seed, uint32_t view) {
    return static_cast<uint32_t>(splitmix64(seed + 0x9E3779B97F4A7C15ull * view) >> 32);
 }
 
-VoxelKey voxel_of(const Point3f &p, double voxel) {
+CloudVoxel voxel_of(const Point3f &p, double voxel) {
    // |p| ≤ kMaxCoordinate and voxel ≥ 1e-4 keep the quotient within ±1e8, far inside int32.
    return {static_cast<int32_t>(std::floor(p[0] / voxel)), static_cast<int32_t>(std::floor(p[1] / voxel)),
            static_cast<int32_t>(std::floor(p[2] / voxel))};
@@ -47,7 +47,7 @@ VoxelKey voxel_of(const Point3f &p, double voxel) {
 
 /// A finite point of the view with its voxel and its squared distance to the voxel's centre.
 struct Candidate {
-   VoxelKey key;
+   CloudVoxel key;
    double centre_distance2;
    Point3f p;
 };
@@ -200,13 +200,13 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
          ++r.out_of_range_points;
          continue;
       }
-      const VoxelKey key = voxel_of(p, voxel);
+      const CloudVoxel key = voxel_of(p, voxel);
       const double dx = p[0] - (key.x + 0.5) * voxel, dy = p[1] - (key.y + 0.5) * voxel, dz = p[2] - (key.z + 0.5) * voxel;
       candidates.push_back({key, dx * dx + dy * dy + dz * dz, p});
    }
    std::sort(candidates.begin(), candidates.end(), before);
    std::vector<Point3f> view;
-   std::vector<VoxelKey> keys;
+   std::vector<CloudVoxel> keys;
    for (size_t i = 0; i < candidates.size(); ++i) {
       if (i > 0 && candidates[i].key == candidates[i - 1].key) continue;
       view.push_back(candidates[i].p);
@@ -329,8 +329,8 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
    return finish(SegmentationOutcome::merged);
 }
 
-Box ObjectCloud::tight_bounding_box() const noexcept {
-   Box box;
+ObjectBox ObjectCloud::tight_bounding_box() const noexcept {
+   ObjectBox box;
    if (points_.empty()) return box;
    double lo[3], hi[3];
    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = points_.front().position[a];
@@ -345,8 +345,8 @@ Box ObjectCloud::tight_bounding_box() const noexcept {
    return box;
 }
 
-Box ObjectCloud::bounding_box() const noexcept {
-   Box box = tight_bounding_box();
+ObjectBox ObjectCloud::bounding_box() const noexcept {
+   ObjectBox box = tight_bounding_box();
    if (box.empty) return box;
    const double pad = config_.box_padding;
    box.min = {box.min.x - pad, box.min.y - pad, box.min.z - pad};

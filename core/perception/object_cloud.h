@@ -90,23 +90,23 @@ struct SegmentationReport {
 nlohmann::json segmentation_report_to_json(const SegmentationReport &report);
 
 /// @brief An axis-aligned box, world frame.
-struct Box {
+struct ObjectBox {
    bool empty = true;       ///< true: no box (Γ is empty); min and max are then zero
    gaze_vec3_t min{}, max{};  ///< lowest and highest corner
 };
 
 /// @brief A voxel of the merge grid: floor(coordinate / voxel_size) per axis.
-struct VoxelKey {
+struct CloudVoxel {
    int32_t x, y, z;  ///< voxel indices along the world axes
-   bool operator==(const VoxelKey &o) const noexcept { return x == o.x && y == o.y && z == o.z; }
-   bool operator<(const VoxelKey &o) const noexcept {
+   bool operator==(const CloudVoxel &o) const noexcept { return x == o.x && y == o.y && z == o.z; }
+   bool operator<(const CloudVoxel &o) const noexcept {
       return x != o.x ? x < o.x : y != o.y ? y < o.y : z < o.z;
    }
 };
 
-/// @brief Hash of a VoxelKey (for the dedup set; no ordering depends on it).
-struct VoxelKeyHash {
-   size_t operator()(const VoxelKey &k) const noexcept {
+/// @brief Hash of a CloudVoxel (for the dedup set; no ordering depends on it).
+struct CloudVoxelHash {
+   size_t operator()(const CloudVoxel &k) const noexcept {
       uint64_t h = static_cast<uint32_t>(k.x);
       h = h * 0x9E3779B97F4A7C15ull ^ static_cast<uint32_t>(k.y);
       h = h * 0x9E3779B97F4A7C15ull ^ static_cast<uint32_t>(k.z);
@@ -164,9 +164,9 @@ public:
 
    /// @brief Γ's bounding box grown by config().box_padding on every side: the region Λ_object of
    /// Eq. 14. Empty when Γ is.
-   Box bounding_box() const noexcept;
+   ObjectBox bounding_box() const noexcept;
    /// @brief The box without padding.
-   Box tight_bounding_box() const noexcept;
+   ObjectBox tight_bounding_box() const noexcept;
    /// @brief The table plane of the last view that found one (plane.found false before any).
    const PlaneReport &last_table_plane() const noexcept { return last_plane_; }
 
@@ -183,7 +183,7 @@ private:
    PerceptionConfig config_;
    std::vector<ObjectPoint> points_;
    std::vector<gaze_vec3_t> view_origins_;
-   std::unordered_set<VoxelKey, VoxelKeyHash> occupied_;  ///< voxels Γ occupies: the dedup
+   std::unordered_set<CloudVoxel, CloudVoxelHash> occupied_;  ///< voxels Γ occupies: the dedup
    size_t without_normal_ = 0, without_curvature_ = 0;
    PlaneReport last_plane_;
 };

@@ -1,11 +1,15 @@
 #include "core/plugin/host_services.h"
 
+#include "core/common/error.h"
 #include "core/common/message.h"
+#include "core/world/world.h"
 
 #include <gaze/host/log.h>
 #include <gaze/host/world.h>
 
 #include <cstring>
+#include <new>
+#include <string>
 
 namespace gaze {
 
@@ -25,28 +29,64 @@ void host_log(const gaze_host_t *host, gaze_log_severity_t severity, const char 
 
 const gaze_host_log_t kLog = {host_log};
 
-// The world model is not part of this host yet: every query says so instead of guessing.
-const char *const kNoWorld = "the world model is not available in this gaze host";
+/// Runs a world query for a plugin: every failure becomes a status and a message, never an exception.
+template <class Body>
+gaze_status_t serve(gaze_message_t *message, Body &&body) noexcept {
+   try {
+      body();
+      return GAZE_OK;
+   } catch (const Error &e) {
+      write_message(message, e.what());
+      return e.status();
+   } catch (const std::bad_alloc &) {
+      write_message(message, "out of memory");
+      return GAZE_ERROR_OUT_OF_MEMORY;
+   } catch (const std::exception &e) {
+      write_message(message, std::string("internal error: ") + e.what());
+      return GAZE_ERROR_INTERNAL;
+   } catch (...) {
+      write_message(message, "internal error");
+      return GAZE_ERROR_INTERNAL;
+   }
+}
 
-gaze_status_t no_world_info(const gaze_host_t *, const gaze_world_ref_t *, gaze_world_info_t *, gaze_message_t *m) {
-   write_message(m, kNoWorld);
-   return GAZE_ERROR_NOT_AVAILABLE;
+const World &require_world(const gaze_world_ref_t *world) {
+   if (!world) fail(GAZE_ERROR_NOT_AVAILABLE, "this query carries no world (world is NULL)");
+   return *world_of(world);
 }
-gaze_status_t no_visible_set(const gaze_host_t *, const gaze_world_ref_t *, const gaze_visibility_query_t *,
-                             const gaze_voxel_sink_t *, gaze_visibility_summary_t *, gaze_message_t *m) {
-   write_message(m, kNoWorld);
-   return GAZE_ERROR_NOT_AVAILABLE;
+
+template <class T>
+void require_out(const T *pointer, const char *name) {
+   if (!pointer) fail(GAZE_ERROR_INVALID_ARGUMENT, std::string(name) + " is NULL");
 }
-gaze_status_t no_occupancy(const gaze_host_t *, const gaze_world_ref_t *, const gaze_vec3_t *, uint64_t, float *,
-                           gaze_voxel_class_t *, gaze_message_t *m) {
-   write_message(m, kNoWorld);
-   return GAZE_ERROR_NOT_AVAILABLE;
+
+gaze_status_t world_info(const gaze_host_t *, const gaze_world_ref_t *world, gaze_world_info_t *info, gaze_message_t *m) {
+   return serve(m, [&] {
+      require_out(info, "info");
+      *info = require_world(world).info();
+   });
 }
-gaze_status_t no_object_cloud(const gaze_host_t *, const gaze_world_ref_t *, const gaze_cloud_sink_t *,
-                              gaze_message_t *m) {
-   write_message(m, kNoWorld);
-   return GAZE_ERROR_NOT_AVAILABLE;
+gaze_status_t world_visible_set(const gaze_host_t *, const gaze_world_ref_t *world, const gaze_visibility_query_t *query,
+                                const gaze_voxel_sink_t *sink, gaze_visibility_summary_t *summaries, gaze_message_t *m) {
+   return serve(m, [&] {
+      require_out(query, "query");
+      require_world(world).visible_set(*query, sink, summaries);
+   });
 }
+gaze_status_t world_occupancy(const gaze_host_t *, const gaze_world_ref_t *world, const gaze_vec3_t *points, uint64_t count,
+                              float *log_odds, gaze_voxel_class_t *classes, gaze_message_t *m) {
+   return serve(m, [&] { require_world(world).occupancy(points, count, log_odds, classes); });
+}
+gaze_status_t world_object_cloud(const gaze_host_t *, const gaze_world_ref_t *world, const gaze_cloud_sink_t *sink,
+                                 gaze_message_t *m) {
+   return serve(m, [&] {
+      if (!sink || !sink->push) fail(GAZE_ERROR_INVALID_ARGUMENT, "sink is NULL or has no push function");
+      const gaze_cloud_t cloud = require_world(world).object_cloud().as_cloud();
+      const gaze_status_t status = sink->push(sink, &cloud);
+      if (status != GAZE_OK) fail(known_error(status), "the cloud sink refused Γ");
+   });
+}
+// The hand model joins the host with the grasp synthesizers; until then these say so.
 gaze_status_t no_hand_info(const gaze_host_t *, gaze_hand_info_t *, gaze_message_t *m) {
    write_message(m, "the hand model is not available in this gaze host");
    return GAZE_ERROR_NOT_AVAILABLE;
@@ -58,12 +98,12 @@ gaze_status_t no_hand_primitives(const gaze_host_t *, const gaze_pose_t *, const
 }
 gaze_status_t no_swept_volume(const gaze_host_t *, const gaze_world_ref_t *, const gaze_swept_volume_query_t *,
                               const gaze_voxel_sink_t *, gaze_collision_estimate_t *, gaze_message_t *m) {
-   write_message(m, kNoWorld);
+   write_message(m, "swept volumes need the hand model, which is not available in this gaze host");
    return GAZE_ERROR_NOT_AVAILABLE;
 }
 
-const gaze_host_world_t kWorld = {no_world_info, no_visible_set,     no_occupancy,   no_object_cloud,
-                                  no_hand_info,  no_hand_primitives, no_swept_volume};
+const gaze_host_world_t kWorld = {world_info,   world_visible_set,  world_occupancy, world_object_cloud,
+                                  no_hand_info, no_hand_primitives, no_swept_volume};
 
 const void *get_extension(const gaze_host_t *, const char *id) { return host_extension(id); }
 

@@ -4,3 +4,9 @@
 # Header-mostly (the per-voxel functions are inline); no dependency beyond the ABI headers.
 target_sources(gaze_core PRIVATE
   occupancy_math.cpp)
+
+# The world model itself: Λ (OctoMap of record + dense mirror) and Γ, and its queries.
+target_sources(gaze_core PRIVATE
+  world_config.cpp
+  world.cpp
+  world_files.cpp)

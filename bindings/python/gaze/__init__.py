@@ -18,6 +18,7 @@ from .errors import (
     IoError, LibraryError, NotAvailableError, NotFoundError, OutOfMemoryError, PluginFaultError,
     PluginLoadError, StateError)
 from .geometry import Pose, View, hemisphere_views, look_at
+from .world import VisibilitySummary, World, WorldInfo
 from ._types import gaze_grasp_t as Grasp, gaze_intrinsics_t as Intrinsics
 
 __version__ = "0.1.0"
@@ -52,6 +53,7 @@ def load_library():
 __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
+    "World", "WorldInfo", "VisibilitySummary",
     "Pose", "View", "look_at", "hemisphere_views", "Grasp", "Intrinsics",
     "GazeError", "InvalidArgumentError", "NotFoundError", "NotAvailableError", "ConfigError",
     "AbiMismatchError", "PluginLoadError", "PluginFaultError", "IoError", "StateError",

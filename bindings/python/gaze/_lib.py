@@ -15,7 +15,7 @@ import ctypes
 import ctypes.util
 import os
 import threading
-from ctypes import POINTER, c_char_p, c_double, c_uint32, c_void_p
+from ctypes import POINTER, c_char_p, c_double, c_float, c_uint32, c_uint64, c_void_p
 from pathlib import Path
 
 from . import _types as T
@@ -74,6 +74,25 @@ FUNCTIONS = [
     ("gaze_instance_info", [T.gaze_instance_p, POINTER(T.gaze_component_info_t)],
      T.gaze_status_t, _check_status),
     ("gaze_instance_config", [T.gaze_instance_p], c_char_p, None),
+    # world model
+    ("gaze_world_create", [c_char_p, POINTER(T.gaze_world_p)], T.gaze_status_t, _check_status),
+    ("gaze_world_destroy", [T.gaze_world_p], None, None),
+    ("gaze_world_config", [T.gaze_world_p], c_char_p, None),
+    ("gaze_world_integrate_depth", [T.gaze_world_p, POINTER(T.gaze_depth_frame_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_integrate_cloud", [T.gaze_world_p, POINTER(T.gaze_cloud_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_last_report", [T.gaze_world_p], c_char_p, None),
+    ("gaze_world_info", [T.gaze_world_p, POINTER(T.gaze_world_info_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_visible_set",
+     [T.gaze_world_p, POINTER(T.gaze_visibility_query_t), POINTER(T.gaze_visibility_summary_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_occupancy",
+     [T.gaze_world_p, POINTER(T.gaze_vec3_t), c_uint64, POINTER(c_float),
+      POINTER(T.gaze_voxel_class_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_save", [T.gaze_world_p, c_char_p], T.gaze_status_t, _check_status),
     # utilities
     ("gaze_utility_evaluate",
      [T.gaze_instance_p, POINTER(T.gaze_utility_request_t), POINTER(c_double), c_uint32],

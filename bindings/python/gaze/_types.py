@@ -19,6 +19,8 @@ gaze_log_severity_t = c_int32
 gaze_primitive_shape_t = c_int32
 gaze_grasp_result_t = c_int32
 gaze_voxel_class_t = c_int32
+gaze_region_kind_t = c_int32
+gaze_visibility_method_t = c_int32
 
 GAZE_KIND_UTILITY = 1
 GAZE_KIND_GRASP_SYNTHESIZER = 2
@@ -29,6 +31,18 @@ GAZE_LOG_DEBUG = 0
 GAZE_LOG_INFO = 1
 GAZE_LOG_WARNING = 2
 GAZE_LOG_ERROR = 3
+
+# host/world.h
+GAZE_VOXEL_UNKNOWN = 0
+GAZE_VOXEL_FREE = 1
+GAZE_VOXEL_OCCUPIED = 2
+
+GAZE_REGION_OBJECT_BOX = 0
+GAZE_REGION_BOX = 1
+GAZE_REGION_VOXELS = 2
+
+GAZE_VISIBILITY_RAY_CAST = 0
+GAZE_VISIBILITY_PROJECTION = 1
 
 
 # ---- version.h ------------------------------------------------------------------------------
@@ -116,6 +130,34 @@ class gaze_grasp_outcome_t(Structure):
                 ("reason", c_char * 256)]
 
 
+# ---- host/world.h ---------------------------------------------------------------------------
+class gaze_world_info_t(Structure):
+    _fields_ = [("resolution", c_double),
+                ("workspace_min", gaze_vec3_t), ("workspace_max", gaze_vec3_t),
+                ("object_box_min", gaze_vec3_t), ("object_box_max", gaze_vec3_t),
+                ("object_point_count", c_uint64), ("frames_integrated", c_uint32),
+                ("reserved", c_uint32),
+                ("log_odds_hit", c_double), ("log_odds_miss", c_double),
+                ("clamp_min", c_double), ("clamp_max", c_double),
+                ("occupancy_threshold", c_double)]
+
+
+class gaze_visibility_query_t(Structure):
+    _fields_ = [("views", POINTER(gaze_view_t)), ("view_count", c_uint32),
+                ("ray_width", c_uint32), ("ray_height", c_uint32),
+                ("intrinsics", gaze_intrinsics_t),
+                ("region", gaze_region_kind_t), ("method", gaze_visibility_method_t),
+                ("box_min", gaze_vec3_t), ("box_max", gaze_vec3_t),
+                ("voxel_centres", POINTER(gaze_vec3_t)), ("voxel_count", c_uint64),
+                ("clamp_predicted_update", c_int32), ("reserved", c_int32)]
+
+
+class gaze_visibility_summary_t(Structure):
+    _fields_ = [("visible_count", c_uint64), ("unknown_count", c_uint64),
+                ("free_count", c_uint64), ("occupied_count", c_uint64),
+                ("entropy_sum", c_double), ("information_sum", c_double)]
+
+
 # ---- gaze.h: opaque handles, each its own pointer type --------------------------------------
 class _gaze_context(Structure):
     pass
@@ -156,7 +198,8 @@ STRUCTS = {cls.__name__: cls for cls in (
     gaze_version_t, gaze_message_t, gaze_vec3_t, gaze_quat_t, gaze_pose_t, gaze_view_t,
     gaze_intrinsics_t, gaze_depth_frame_t, gaze_cloud_t, gaze_contact_t, gaze_primitive_t,
     gaze_waypoint_t, gaze_trajectory_t, gaze_grasp_t, gaze_grasp_outcome_t,
-    gaze_component_info_t, gaze_utility_request_t)}
+    gaze_component_info_t, gaze_utility_request_t, gaze_world_info_t, gaze_visibility_query_t,
+    gaze_visibility_summary_t)}
 
 __all__ = [name for name in dir() if name.startswith(("gaze_", "GAZE_"))] + ["STRUCTS"]
 del ctypes

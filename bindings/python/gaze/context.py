@@ -496,14 +496,15 @@ class Utility(Component):
     """A view utility u(ξ): scores every view of a candidate set."""
 
     def evaluate(self, views, visited=(), seed=0, grasp=None, intrinsics=None, *,
-                 contact_quality=None):
+                 contact_quality=None, world=None):
         """One float per view of `views`, higher is better (gaze_utility_evaluate).
 
         `views`: gaze.View objects (their `index` must equal their position), gaze.Pose objects
         or (position, quaternion xyzw) pairs, or an N x 7 float64 buffer. `visited`: positions in
         `views` already visited (V). `grasp`: a gaze_grasp_t (τ) or None; `contact_quality`: z_i
         per contact of `grasp`, or None. `intrinsics`: a gaze_intrinsics_t, a dict of its fields,
-        or None for the default camera. The library checks the poses (finite, unit quaternion)
+        or None for the default camera. `world`: a gaze.World the utility queries through the
+        host (kept alive during the call), or None. The library checks the poses (finite, unit quaternion)
         and the visited positions, and checks the plugin's answer.
         """
         handle = self._handle()
@@ -540,6 +541,10 @@ class Utility(Component):
             quality_array = (c_double * len(values))(*values)
             keep.append(quality_array)
             request.contact_quality = ctypes.cast(quality_array, ctypes.POINTER(c_double))
+        if world is not None:
+            from .world import _world_handle
+            request.world = _world_handle(world)
+            keep.append(world)
         request.intrinsics = _intrinsics(intrinsics)
         request.seed = _uint(seed, 64, "seed")
         scores = (c_double * len(view_array))()

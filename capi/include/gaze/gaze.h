@@ -122,6 +122,53 @@ GAZE_API gaze_status_t gaze_instance_info(const gaze_instance_t *instance,
 /** The instance's effective config (defaults filled in) as JSON, owned by the instance. */
 GAZE_API const char *gaze_instance_config(const gaze_instance_t *instance);
 
+/* ---- world model ------------------------------------------------------------------------------ */
+
+/** Creates a world (occupancy map Λ at `resolution`, its dense mirror over the workspace box, an empty
+ *  object cloud Γ) from `config_json` (NULL means "{}": 2.5 mm voxels, OctoMap's sensor model). Keys:
+ *  resolution, workspace_min, workspace_max, sensor {prob_hit, prob_miss, clamping_min, clamping_max,
+ *  occupancy_threshold}, max_range, information_update ("clamped" | "unclamped"), collision {model,
+ *  p_free, p_unknown}, perception {...}; an unknown key or a bad value fails with GAZE_ERROR_CONFIG
+ *  naming its path ("world.sensor.prob_hit"). See docs/world.md. */
+GAZE_API gaze_status_t gaze_world_create(const char *config_json, gaze_world_t **world);
+
+/** Destroys the world. NULL is a no-op. The world must not be in use by a running call. */
+GAZE_API void gaze_world_destroy(gaze_world_t *world);
+
+/** The world's effective config (every key) as JSON; owned by the world. */
+GAZE_API const char *gaze_world_config(const gaze_world_t *world);
+
+/** Integrates one depth frame (camera pose, intrinsics, depth image; invalid pixels are dropped and
+ *  counted): Λ is updated from the camera's optical centre with OctoMap's ray semantics, then the
+ *  table is removed and the object cluster merged into Γ. The frame is read during the call only. */
+GAZE_API gaze_status_t gaze_world_integrate_depth(gaze_world_t *world, const gaze_depth_frame_t *frame);
+
+/** The same for a world-frame point cloud with its sensor origin (non-finite points are dropped and
+ *  counted; a non-finite origin fails naming it). */
+GAZE_API gaze_status_t gaze_world_integrate_cloud(gaze_world_t *world, const gaze_cloud_t *cloud);
+
+/** What the last integrate call did, as JSON ({frame, map: {rays, dropped, free_voxels, ...},
+ *  segmentation: {...}}); "{}" before the first. Owned by the world, valid until the next integrate. */
+GAZE_API const char *gaze_world_last_report(const gaze_world_t *world);
+
+/** Fills `*info`. */
+GAZE_API gaze_status_t gaze_world_info(const gaze_world_t *world, gaze_world_info_t *info);
+
+/** For each of `query->view_count` views, the visible set of the query's region under SPEC.md's rule
+ *  and its sums (D, class counts, Σ H, Σ I: u₂ = information_sum / D) into `summaries`
+ *  (caller-owned, view_count entries). */
+GAZE_API gaze_status_t gaze_world_visible_set(const gaze_world_t *world, const gaze_visibility_query_t *query,
+                                              gaze_visibility_summary_t *summaries);
+
+/** Log-odds (0 for unknown) and class of the voxel holding each point, into caller-owned arrays
+ *  (either may be NULL). */
+GAZE_API gaze_status_t gaze_world_occupancy(const gaze_world_t *world, const gaze_vec3_t *points, uint64_t count,
+                                            float *log_odds, gaze_voxel_class_t *classes);
+
+/** Saves by extension: `.ot` (Λ, checkpoint), `.bt` (Λ, for octovis), `.pcd` or `.ply` (Γ with
+ *  normals). The file appears whole or not at all. */
+GAZE_API gaze_status_t gaze_world_save(const gaze_world_t *world, const char *path);
+
 /* ---- utilities -------------------------------------------------------------------------------- */
 
 /** What to score. Borrowed for the duration of the call. */
@@ -132,7 +179,7 @@ typedef struct gaze_utility_request {
    const uint32_t *visited;         /**< V as positions in `views`; NULL when visited_count is 0 */
    const gaze_grasp_t *grasp;       /**< τ with contacts and F_τ, or NULL */
    const double *contact_quality;   /**< z_i, `grasp->contact_count` entries; or NULL */
-   const gaze_world_t *world;       /**< NULL: world handles come with the world model */
+   const gaze_world_t *world;       /**< the world the utility queries through the host, or NULL */
    gaze_intrinsics_t intrinsics;    /**< the camera; width 0 means the Carmine 1.09 default */
    uint64_t seed;
 } gaze_utility_request_t;

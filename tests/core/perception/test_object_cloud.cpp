@@ -273,7 +273,7 @@ TEST_F(ObjectCloudScene, BoundingBoxIsPaddedAndTheCloudIsLentAsGazeCloud) {
    EXPECT_EQ(gamma.as_cloud().count, 0u);
    EXPECT_EQ(gamma.as_cloud().positions, nullptr);
    gamma.segment_and_merge(view0(), kEye0);
-   const Box tight = gamma.tight_bounding_box(), box = gamma.bounding_box();
+   const ObjectBox tight = gamma.tight_bounding_box(), box = gamma.bounding_box();
    ASSERT_FALSE(tight.empty);
    const double pad = gamma.config().box_padding;
    EXPECT_DOUBLE_EQ(box.min.x, tight.min.x - pad);

@@ -3,3 +3,7 @@
 # Occupancy math (SPEC.md Eqs. 7–16 and its reference values).
 target_sources(gaze_core_tests PRIVATE
   test_occupancy_math.cpp)
+
+# The world model: integration into Λ and Γ, visible sets, occupancy, config.
+target_sources(gaze_core_tests PRIVATE
+  test_world.cpp)

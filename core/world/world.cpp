@@ -1,0 +1,225 @@
+#include "core/world/world.h"
+
+#include "core/common/error.h"
+#include "core/common/pose_check.h"
+#include "core/mapping/frame_to_cloud.h"
+#include "core/visibility/region.h"
+#include "core/visibility/visible_set.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+namespace gaze {
+
+namespace {
+
+MappingSensorModel mapping_model(const WorldConfig &c) {
+   MappingSensorModel m;
+   m.prob_hit = c.sensor.prob_hit;
+   m.prob_miss = c.sensor.prob_miss;
+   m.clamp_min = c.sensor.clamping_min;
+   m.clamp_max = c.sensor.clamping_max;
+   m.occupancy_threshold = c.sensor.occupancy_threshold;
+   m.max_range = c.max_range;
+   return m;
+}
+
+const WorldConfig &checked(const WorldConfig &c) {
+   check_world_config(c);
+   return c;
+}
+
+gaze_vec3_t vec(const std::array<double, 3> &a) { return {a[0], a[1], a[2]}; }
+
+/// The box [lo, hi] cut to the dense mirror; false when nothing is left.
+bool clip_to_grid(const DenseGrid &grid, std::array<double, 3> &lo, std::array<double, 3> &hi) {
+   for (int a = 0; a < 3; ++a) {
+      const double grid_lo = grid.centre_of(grid.min_key()[a]);
+      const double grid_hi = grid.centre_of(grid.min_key()[a] + grid.size()[a] - 1);
+      lo[a] = std::max(lo[a], grid_lo);
+      hi[a] = std::min(hi[a], grid_hi);
+      if (!(lo[a] <= hi[a])) return false;
+   }
+   return true;
+}
+
+gaze_voxel_class_t abi_class(VisibilityClass c) {
+   switch (c) {
+   case VisibilityClass::kFree: return GAZE_VOXEL_FREE;
+   case VisibilityClass::kOccupied: return GAZE_VOXEL_OCCUPIED;
+   default: return GAZE_VOXEL_UNKNOWN;
+   }
+}
+
+} // namespace
+
+World::World(const WorldConfig &config)
+    : config_(checked(config)), sensor_(config.sensor),
+      tree_(std::make_unique<octomap::OcTree>(config.resolution)),
+      grid_(config.resolution, config.workspace_min, config.workspace_max),
+      integrator_(std::make_unique<DenseIntegrator>(grid_, *tree_, mapping_model(config))), cloud_(config.perception) {}
+
+World::~World() = default;
+
+IntegrationReport World::integrate_depth(const gaze_depth_frame_t &frame) { return integrate(scan_from_depth_frame(frame)); }
+
+IntegrationReport World::integrate_cloud(const gaze_cloud_t &cloud) { return integrate(scan_from_cloud(cloud)); }
+
+IntegrationReport World::integrate(const Scan &scan) {
+   IntegrationReport report;
+   report.frame = frames_;
+   report.map = integrator_->integrate(scan);
+   std::vector<float> xyz;
+   xyz.reserve(scan.points.size() * 3);
+   for (const auto &p : scan.points) xyz.insert(xyz.end(), p.begin(), p.end());
+   report.segmentation = cloud_.segment_and_merge(xyz, gaze_vec3_t{scan.origin[0], scan.origin[1], scan.origin[2]});
+   ++frames_;
+   return report;
+}
+
+gaze_world_info_t World::info() const {
+   gaze_world_info_t info{};
+   info.resolution = config_.resolution;
+   info.workspace_min = vec(config_.workspace_min);
+   info.workspace_max = vec(config_.workspace_max);
+   const ObjectBox box = cloud_.bounding_box();
+   if (!box.empty) {
+      info.object_box_min = box.min;
+      info.object_box_max = box.max;
+   }
+   info.object_point_count = cloud_.size();
+   info.frames_integrated = frames_;
+   info.log_odds_hit = sensor_.hit;
+   info.log_odds_miss = sensor_.miss;
+   info.clamp_min = sensor_.clamp_min;
+   info.clamp_max = sensor_.clamp_max;
+   info.occupancy_threshold = config_.sensor.occupancy_threshold;
+   return info;
+}
+
+void World::visible_set(const gaze_visibility_query_t &q, const gaze_voxel_sink_t *sink,
+                        gaze_visibility_summary_t *summaries) const {
+   if (q.view_count > 0 && !q.views) fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: views is NULL with a count");
+   if (q.view_count > 0 && !summaries && !sink)
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: neither summaries nor a sink to receive the result");
+   if (q.ray_width == 0 || q.ray_height == 0 || q.ray_width > 4096 || q.ray_height > 4096)
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: ray image " + std::to_string(q.ray_width) + "x" +
+                                            std::to_string(q.ray_height) + " must be between 1x1 and 4096x4096");
+   check_intrinsics(q.intrinsics, "visibility query: intrinsics");
+   std::vector<gaze_pose_t> poses(q.view_count);
+   for (uint32_t i = 0; i < q.view_count; ++i) {
+      check_pose(q.views[i].pose, "visibility query: views[" + std::to_string(i) + "].pose");
+      poses[i] = q.views[i].pose;
+   }
+   if (q.clamp_predicted_update != 0 && q.clamp_predicted_update != 1)
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: clamp_predicted_update must be 0 or 1");
+
+   // The region; an empty one (no Γ yet, a box outside the mirror) sees nothing: D = 0 everywhere.
+   std::optional<Region> region;
+   if (q.region == GAZE_REGION_OBJECT_BOX || q.region == GAZE_REGION_BOX) {
+      std::array<double, 3> lo{q.box_min.x, q.box_min.y, q.box_min.z}, hi{q.box_max.x, q.box_max.y, q.box_max.z};
+      if (q.region == GAZE_REGION_OBJECT_BOX) {
+         const ObjectBox box = cloud_.bounding_box();
+         lo = {box.min.x, box.min.y, box.min.z};
+         hi = {box.max.x, box.max.y, box.max.z};
+         if (box.empty) lo = {1, 1, 1}, hi = {0, 0, 0};
+      } else {
+         for (int a = 0; a < 3; ++a)
+            if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]) || lo[a] > hi[a])
+               fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: box_min/box_max do not describe a box");
+      }
+      if (clip_to_grid(grid_, lo, hi)) region = Region::box(grid_, lo, hi);
+   } else if (q.region == GAZE_REGION_VOXELS) {
+      if (q.voxel_count > 0 && !q.voxel_centres)
+         fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: voxel_centres is NULL with a count");
+      std::vector<VoxelKey> keys;
+      keys.reserve(q.voxel_count);
+      for (uint64_t i = 0; i < q.voxel_count; ++i) {
+         const gaze_vec3_t &c = q.voxel_centres[i];
+         const long k[3] = {grid_.key_of(c.x), grid_.key_of(c.y), grid_.key_of(c.z)};
+         if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) || !grid_.contains(k[0], k[1], k[2]))
+            fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: voxel_centres[" + std::to_string(i) +
+                                                  "] is not finite or lies outside the workspace mirror");
+         keys.push_back({static_cast<uint16_t>(k[0]), static_cast<uint16_t>(k[1]), static_cast<uint16_t>(k[2])});
+      }
+      if (!keys.empty()) region = Region::voxels(grid_, keys);
+   } else {
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: region " + std::to_string(q.region) + " is not a gaze_region_kind_t");
+   }
+   if (q.method != GAZE_VISIBILITY_RAY_CAST && q.method != GAZE_VISIBILITY_PROJECTION)
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: method " + std::to_string(q.method) + " is not a gaze_visibility_method_t");
+
+   if (!region) {
+      for (uint32_t i = 0; summaries && i < q.view_count; ++i) summaries[i] = gaze_visibility_summary_t{};
+      return;
+   }
+   VisibilityRequest request;
+   request.ray_width = q.ray_width;
+   request.ray_height = q.ray_height;
+   request.method = q.method == GAZE_VISIBILITY_PROJECTION ? VisibilityMethod::kProjection : VisibilityMethod::kRayTraversal;
+   request.occupancy_threshold_log_odds = static_cast<float>(sensor_.occupancy_threshold);
+   VisibilityResult result = compute_visible_sets(grid_, *region, q.intrinsics, poses, request);
+
+   // Eqs. 7 and 11–12 per voxel; the visible set reports unknown voxels at the prior (L = 0).
+   const UpdateMode mode = q.clamp_predicted_update ? UpdateMode::clamped : UpdateMode::unclamped;
+   const SensorLogOdds sensor = sensor_;
+   accumulate(result, [](float log_odds) { return entropy_of_log_odds(log_odds); });
+   std::vector<double> entropy(result.views.size());
+   for (size_t i = 0; i < result.views.size(); ++i) entropy[i] = result.views[i].sum;
+   accumulate(result, [sensor, mode](float log_odds) { return information_gain(log_odds, sensor, mode); });
+
+   std::vector<gaze_voxel_t> voxels;
+   const auto &size = grid_.size();
+   const auto &min_key = grid_.min_key();
+   for (uint32_t i = 0; i < q.view_count; ++i) {
+      const ViewVisibility &view = result.views[i];
+      if (summaries) {
+         gaze_visibility_summary_t &s = summaries[i];
+         s.visible_count = view.count();
+         s.free_count = view.class_counts[static_cast<size_t>(VisibilityClass::kFree)];
+         s.occupied_count = view.class_counts[static_cast<size_t>(VisibilityClass::kOccupied)];
+         s.unknown_count = view.class_counts[static_cast<size_t>(VisibilityClass::kUnknown)];
+         s.entropy_sum = entropy[i];
+         s.information_sum = view.sum;
+      }
+      if (!sink || !sink->push) continue;
+      voxels.clear();
+      for (const VisibleVoxel &v : view.voxels) {
+         const uint64_t x = v.index % static_cast<uint64_t>(size[0]);
+         const uint64_t y = (v.index / static_cast<uint64_t>(size[0])) % static_cast<uint64_t>(size[1]);
+         const uint64_t z = v.index / (static_cast<uint64_t>(size[0]) * static_cast<uint64_t>(size[1]));
+         voxels.push_back({{grid_.centre_of(static_cast<long>(x) + min_key[0]), grid_.centre_of(static_cast<long>(y) + min_key[1]),
+                            grid_.centre_of(static_cast<long>(z) + min_key[2])},
+                           v.log_odds,
+                           abi_class(v.voxel_class)});
+      }
+      const gaze_status_t status = sink->push(sink, i, voxels.data(), voxels.size());
+      if (status != GAZE_OK) fail(known_error(status), "visibility query: the voxel sink stopped the query at view " + std::to_string(i));
+   }
+}
+
+void World::occupancy(const gaze_vec3_t *points, uint64_t count, float *log_odds, gaze_voxel_class_t *classes) const {
+   if (count > 0 && !points) fail(GAZE_ERROR_INVALID_ARGUMENT, "occupancy: points is NULL with a count");
+   for (uint64_t i = 0; i < count; ++i) {
+      const gaze_vec3_t &p = points[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+         fail(GAZE_ERROR_INVALID_ARGUMENT, "occupancy: points[" + std::to_string(i) + "] is not finite");
+      const long kx = grid_.key_of(p.x), ky = grid_.key_of(p.y), kz = grid_.key_of(p.z);
+      float value = kUnknownLogOdds;
+      if (grid_.contains(kx, ky, kz)) {
+         value = grid_.at(grid_.index(kx, ky, kz));
+      } else if (kx >= 0 && ky >= 0 && kz >= 0 && kx < 65536 && ky < 65536 && kz < 65536) {
+         const octomap::OcTreeKey key(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), static_cast<uint16_t>(kz));
+         if (const octomap::OcTreeNode *node = tree_->search(key)) value = node->getLogOdds();
+      }
+      const VoxelClass c = classify(value, sensor_);
+      if (log_odds) log_odds[i] = DenseGrid::known(value) ? value : 0.0f;
+      if (classes) classes[i] = static_cast<gaze_voxel_class_t>(c);
+   }
+}
+
+} // namespace gaze

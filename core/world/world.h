@@ -1,0 +1,84 @@
+#pragma once
+/// @file world.h
+/// @brief The world model: the OctoMap Λ of record, its dense mirror over the workspace, and the
+/// object cloud Γ; what each captured view changes, and the queries the utilities need.
+
+#include "core/mapping/dense_grid.h"
+#include "core/mapping/dense_integrator.h"
+#include "core/perception/object_cloud.h"
+#include "core/world/world_config.h"
+
+#include <gaze/host/world.h>
+
+#include <memory>
+#include <vector>
+
+namespace octomap {
+class OcTree;
+}
+
+namespace gaze {
+
+/// @brief What integrating one view did: to the map, and to Γ (Eq. 1).
+struct IntegrationReport {
+   uint32_t frame = 0;                  ///< index of this view among those integrated (from 0)
+   IntegrationStats map;                ///< rays, dropped points, voxels marked free and occupied
+   SegmentationReport segmentation;     ///< table, cluster, points merged into Γ
+};
+
+/// @brief Λ, its dense mirror and Γ, kept consistent. [single-writer]: integrate() is not called
+/// while anything reads; reads (const functions) are safe from several threads at once.
+class World {
+public:
+   /// @brief An empty world (every voxel unknown, Γ empty). Throws as check_world_config does.
+   explicit World(const WorldConfig &config = {});
+   ~World();
+   World(const World &) = delete;
+   World &operator=(const World &) = delete;
+
+   /// @brief Integrates one depth frame (Λ updated from the camera's origin with OctoMap's ray
+   /// semantics, then Γ ⊎= segmented(γ)). Invalid pixels are dropped and counted.
+   IntegrationReport integrate_depth(const gaze_depth_frame_t &frame);
+   /// @brief The same for a world-frame cloud with its sensor origin; non-finite points are dropped
+   /// and counted; a non-finite origin is an error.
+   IntegrationReport integrate_cloud(const gaze_cloud_t &cloud);
+
+   /// @brief Resolution, boxes, counts and the sensor model, as the host's world queries report them.
+   gaze_world_info_t info() const;
+
+   /// @brief For each view: D, class counts, Σ H and Σ I (Eqs. 7–13) over the visible voxels of the
+   /// query's region, and optionally the voxels themselves through `sink` (host-owned, per view).
+   /// `summaries` has query.view_count entries.
+   void visible_set(const gaze_visibility_query_t &query, const gaze_voxel_sink_t *sink,
+                    gaze_visibility_summary_t *summaries) const;
+
+   /// @brief Log-odds (0 for unknown) and class of the voxel holding each point; voxels outside the
+   /// dense mirror are looked up in the OctoMap.
+   void occupancy(const gaze_vec3_t *points, uint64_t count, float *log_odds, gaze_voxel_class_t *classes) const;
+
+   const WorldConfig &config() const noexcept { return config_; }
+   const DenseGrid &grid() const noexcept { return grid_; }
+   const octomap::OcTree &tree() const noexcept { return *tree_; }
+   const ObjectCloud &object_cloud() const noexcept { return cloud_; }
+   uint32_t frames_integrated() const noexcept { return frames_; }
+
+private:
+   IntegrationReport integrate(const Scan &scan);
+
+   WorldConfig config_;
+   SensorLogOdds sensor_;
+   std::unique_ptr<octomap::OcTree> tree_;
+   DenseGrid grid_;
+   std::unique_ptr<DenseIntegrator> integrator_;
+   ObjectCloud cloud_;
+   uint32_t frames_ = 0;
+};
+
+/// @brief The World behind a gaze_world_ref_t handed to plugins (the host's own pointer).
+inline const World *world_of(const gaze_world_ref_t *ref) noexcept { return reinterpret_cast<const World *>(ref); }
+/// @brief The gaze_world_ref_t a plugin receives for `world`.
+inline const gaze_world_ref_t *world_ref(const World &world) noexcept {
+   return reinterpret_cast<const gaze_world_ref_t *>(&world);
+}
+
+} // namespace gaze
