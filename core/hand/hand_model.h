@@ -115,8 +115,9 @@ public:
    const std::vector<int> &actuated_links() const noexcept { return actuated_; }
    /// @brief The name of joint-vector entry `i`.
    const std::string &joint_name(size_t i) const { return links_[actuated_[i]].joint.name; }
-   /// @brief Limits of joint-vector entry `i`.
+   /// @brief Lower limit of joint-vector entry `i`, radians.
    double lower(size_t i) const { return links_[actuated_[i]].joint.lower; }
+   /// @brief Upper limit of joint-vector entry `i`, radians.
    double upper(size_t i) const { return links_[actuated_[i]].joint.upper; }
 
    /// @brief Total number of collision primitives over all links.
@@ -152,7 +153,7 @@ public:
    double travel_bound(const Eigen::Isometry3d &wrist_a, const double *joints_a, const Eigen::Isometry3d &wrist_b,
                        const double *joints_b) const noexcept;
 
-   /// @brief The pose of link `link`'s primitive `k` in the world, given the link's world pose.
+   /// @brief A primitive's frame in the world, given its link's world pose.
    static Eigen::Isometry3d primitive_pose(const Eigen::Isometry3d &link_pose, const LinkPrimitive &primitive) noexcept {
       return link_pose * primitive.origin;
    }

@@ -117,7 +117,10 @@ struct RowShape {
    double eps = 0.0;
    // Capsule: the quadratic a s² + 2 b s + c of the squared offset from the axis along the row.
    double a = 0.0, inverse_a = 0.0, inverse_ax = 0.0;
-   bool well_conditioned = false;  ///< a large enough for s = (−b ± √disc) / a
+   bool well_conditioned = false;  ///< a > 1e-6: s = (−b ± √disc) / a; else the near-parallel bound
+   double parallel_squared = 0.0;  ///< (r + eps + h·√a)²: the near-parallel bound
+   // Capsule slices: r + eps, 1 / az, √(ay² + az²) and the optimal offset d* of slice().
+   double outer_radius = 0.0, inverse_az = 0.0, slice_norm = 0.0, d_star = 0.0;
 
    RowShape(const PosedPrimitive &primitive, int row_axis, double epsilon) noexcept
        : p(&primitive), q(primitive), axis(row_axis), eps(epsilon) {
@@ -135,6 +138,64 @@ struct RowShape {
          well_conditioned = a > 1e-6;
          inverse_a = well_conditioned ? 1.0 / a : 0.0;
          inverse_ax = ax != 0.0 ? 1.0 / ax : 0.0;
+         const double grown = r + eps + primitive.size[1] * std::sqrt(a);
+         parallel_squared = grown * grown;
+         outer_radius = r + eps;
+         inverse_az = az != 0.0 ? 1.0 / az : 0.0;
+         slice_norm = std::sqrt(a);  // √(ay² + az²)
+         d_star = slice_norm > 0.0 ? outer_radius * ay * (az > 0 ? 1.0 : -1.0) / slice_norm : 0.0;
+      }
+   }
+
+   /// The renamed-y range of the grown primitive's slice at renamed height z (false: empty).
+   bool slice(double z, double &lo, double &hi) const noexcept {
+      const double dz = z - q.centre[2];
+      switch (q.shape) {
+      case GAZE_PRIMITIVE_SPHERE: {
+         const double s = outer_squared - dz * dz;
+         if (s < 0.0) return false;
+         const double w = std::sqrt(s);
+         lo = q.centre[1] - w;
+         hi = q.centre[1] + w;
+         return true;
+      }
+      case GAZE_PRIMITIVE_CAPSULE: {
+         // The slice is the union over axis points P(t), |t| ≤ h, within r of the plane, of discs
+         // of radius √(r² − d(t)²) about them, d(t) = P_z(t) − z. Its largest y maximises the
+         // concave g(t) = P_y(t) + √(r² − d(t)²): at d* = r·ay·sign(az) / √(ay² + az²), clamped to
+         // the feasible t; the smallest likewise with −ay. With r grown by eps, rounding never cuts
+         // a row that meets the capsule.
+         const double ay = q.rotation[5], az = q.rotation[8], h = q.size[1];
+         const double d0 = -dz;  // d(t) = d0 + t·az
+         double t0 = -h, t1 = h;
+         if (az != 0.0) {
+            double a0 = (-outer_radius - d0) * inverse_az, a1 = (outer_radius - d0) * inverse_az;
+            if (a0 > a1) std::swap(a0, a1);
+            t0 = std::max(t0, a0);
+            t1 = std::min(t1, a1);
+            if (t0 > t1) return false;
+         } else if (std::fabs(d0) > outer_radius) {
+            return false;
+         }
+         const auto extreme = [&](double slope, double best_d) {  // max over t of slope·t + √(r² − d(t)²)
+            double t;
+            if (slice_norm == 0.0) t = 0.0;                      // the axis is along x: d constant
+            else if (az == 0.0) t = slope > 0 ? t1 : t0;         // d constant: the linear part decides
+            else t = (best_d - d0) * inverse_az;
+            t = std::clamp(t, t0, t1);
+            const double d = d0 + t * az;
+            return slope * t + std::sqrt(std::max(outer_squared - d * d, 0.0));
+         };
+         hi = q.centre[1] + extreme(ay, d_star);
+         lo = q.centre[1] - extreme(-ay, -d_star);
+         return true;
+      }
+      default: {
+         const double w = q.half_width(1) + eps;
+         lo = q.centre[1] - w;
+         hi = q.centre[1] + w;
+         return true;
+      }
       }
    }
 
@@ -153,18 +214,16 @@ struct RowShape {
       return result;
    }
 
-   /// The grown primitive's interval on the row (y, z) of the renamed frame, in renamed x.
+   /// The grown sphere's or box's interval on the row (y, z) of the renamed frame, in renamed x
+   /// (capsules go through rows()).
    Interval row(double y, double z) const noexcept {
-      switch (q.shape) {
-      case GAZE_PRIMITIVE_SPHERE: return sphere_row(y, z);
-      case GAZE_PRIMITIVE_CAPSULE: return capsule_row(y, z);
-      default: return box_row(y, z);
-      }
+      return q.shape == GAZE_PRIMITIVE_SPHERE ? sphere_row(y, z) : box_row(y, z);
    }
 
    /// The grown primitive's intervals on the rows y[0..count) at height z (renamed frame): lo > hi
-   /// marks an empty row. Branch-free for spheres and well-conditioned capsules, so the square roots of
-   /// consecutive rows overlap in the pipeline; per row otherwise.
+   /// marks an empty row. Branch-free for spheres and capsules, so the square roots of consecutive
+   /// rows overlap in the pipeline (and vectorise); per row for boxes.
+   /// @note A capsule's rows run along its dominant axis (row_axis()), so |ax| ≥ 1/√3.
    void rows(const double *y, int count, double z, double *lo, double *hi) const noexcept {
       constexpr double inf = std::numeric_limits<double>::infinity();
       if (q.shape == GAZE_PRIMITIVE_SPHERE) {
@@ -177,7 +236,7 @@ struct RowShape {
          }
          return;
       }
-      if (q.shape == GAZE_PRIMITIVE_CAPSULE && well_conditioned && q.rotation[2] != 0.0) {
+      if (q.shape == GAZE_PRIMITIVE_CAPSULE && well_conditioned) {
          // The infinite cylinder's interval clipped to the slab, hulled with both end balls (each
          // lies inside the capsule, so adding it never widens the interval beyond the capsule's).
          const double ax = q.rotation[2], ay = q.rotation[5], az = q.rotation[8], h = q.size[1], cx = q.centre[0];
@@ -207,14 +266,16 @@ struct RowShape {
          }
          return;
       }
-      if (q.shape == GAZE_PRIMITIVE_CAPSULE && a == 0.0) {
-         // Rows parallel to the axis (renamed x is the axis, ax = ±1): the row meets the capsule
-         // where it meets the ball of its offset from the axis, stretched along the segment.
+      if (q.shape == GAZE_PRIMITIVE_CAPSULE && !well_conditioned) {
+         // Rows (nearly) parallel to the axis, a ≤ 1e-6: the capsule lies inside the capsule with
+         // its axis exactly along renamed x and its radius grown by h·√a (how far the true axis
+         // strays from that line over the segment); a row meets that one where it meets the ball of
+         // the row's offset, stretched along the segment.
          const double cx = q.centre[0], h = q.size[1];
          const double dz = z - q.centre[2];
          for (int i = 0; i < count; ++i) {
             const double dy = y[i] - q.centre[1];
-            const double s = outer_squared - dy * dy - dz * dz;
+            const double s = parallel_squared - dy * dy - dz * dz;
             const double w = std::sqrt(std::max(s, 0.0));
             lo[i] = s >= 0.0 ? cx - h - w : inf;
             hi[i] = s >= 0.0 ? cx + h + w : -inf;
@@ -233,75 +294,6 @@ private:
       Interval out;
       const double dy = y - q.centre[1], dz = z - q.centre[2];
       ball_row(q.centre[0], dy * dy + dz * dz, outer_squared, out);
-      return out;
-   }
-
-   /// The infinite cylinder's interval clipped to the slab |t| ≤ h, plus the end ball on each
-   /// clipped side (both balls lie inside the infinite cylinder: an empty cylinder interval means an
-   /// empty row).
-   Interval capsule_row(double y, double z) const noexcept {
-      Interval out;
-      const double ax = q.rotation[2], ay = q.rotation[5], az = q.rotation[8], h = q.size[1], cx = q.centre[0];
-      const double dy = y - q.centre[1], dz = z - q.centre[2];
-      // Along the row x = cx + s the offset from the axis is w0 + s·u, u = e_x − ax·axis, w0 ⊥ axis.
-      const double t0 = dy * ay + dz * az;
-      const double wx = -t0 * ax, wy = dy - t0 * ay, wz = dz - t0 * az;
-      const double b = wx;  // w0 · u
-      const double c = wx * wx + wy * wy + wz * wz - outer_squared;
-      constexpr double inf = std::numeric_limits<double>::infinity();
-      double s0, s1;
-      if (!(a > 0.0)) {  // the row runs along the axis: constant offset
-         if (c > 0.0) return out;
-         s0 = -inf;
-         s1 = inf;
-      } else {
-         const double disc = b * b - a * c;
-         if (disc < 0.0) return out;
-         const double root = std::sqrt(disc);
-         if (well_conditioned) {
-            s0 = (-b - root) * inverse_a;
-            s1 = (-b + root) * inverse_a;
-         } else {  // cancellation-free roots
-            const double qq = -(b + std::copysign(root, b));
-            if (qq == 0.0) {
-               s0 = s1 = 0.0;
-            } else {
-               s0 = qq / a;
-               s1 = c / qq;
-               if (s0 > s1) std::swap(s0, s1);
-            }
-         }
-      }
-      // The slab in s, and the end (t = ±h) beyond each of its sides.
-      double lo = -inf, hi = inf, end_lo = 0.0, end_hi = 0.0;
-      bool clip_lo, clip_hi;
-      if (ax != 0.0) {
-         lo = (-h - t0) * inverse_ax;
-         hi = (h - t0) * inverse_ax;
-         end_lo = -h;
-         end_hi = h;
-         if (lo > hi) {
-            std::swap(lo, hi);
-            std::swap(end_lo, end_hi);
-         }
-         clip_lo = s0 < lo;
-         clip_hi = s1 > hi;
-      } else if (std::fabs(t0) > h) {  // the whole row projects beyond one end
-         lo = inf;
-         hi = -inf;
-         end_lo = t0 > 0 ? h : -h;
-         clip_lo = true;
-         clip_hi = false;
-      } else {
-         clip_lo = clip_hi = false;
-      }
-      if (std::max(s0, lo) <= std::min(s1, hi)) out.hull(cx + std::max(s0, lo), cx + std::min(s1, hi));
-      const auto ball = [&](double t) {
-         const double ey = dy - t * ay, ez = dz - t * az;  // the row's offset from the end point
-         ball_row(cx + t * ax, ey * ey + ez * ez, outer_squared, out);
-      };
-      if (clip_lo) ball(end_lo);
-      if (clip_hi) ball(end_hi);
       return out;
    }
 
@@ -330,59 +322,6 @@ private:
       return out;
    }
 };
-
-/// The world-y range of a primitive's slice at height z, grown by eps (false: the slice is empty).
-inline bool slice_y_range(const PosedPrimitive &p, double z, double eps, double &lo, double &hi) noexcept {
-   const double dz = z - p.centre[2];
-   switch (p.shape) {
-   case GAZE_PRIMITIVE_SPHERE: {
-      const double r = p.size[0] + eps, s = r * r - dz * dz;
-      if (s < 0.0) return false;
-      const double w = std::sqrt(s);
-      lo = p.centre[1] - w;
-      hi = p.centre[1] + w;
-      return true;
-   }
-   case GAZE_PRIMITIVE_CAPSULE: {
-      // The slice is the union over axis points P(t), |t| ≤ h, within r of the plane, of discs of
-      // radius √(r² − d(t)²) about them, d(t) = P_z(t) − z. Its largest y maximises the concave
-      // g(t) = P_y(t) + √(r² − d(t)²): at d* = r·ay·sign(az) / √(ay² + az²), clamped to the
-      // feasible t; the smallest y likewise with −ay. Grown by eps (r + eps), so rounding never cuts
-      // a row that meets the capsule.
-      const double ay = p.rotation[5], az = p.rotation[8], h = p.size[1], r = p.size[0] + eps;
-      const double d0 = -dz;  // d(t) = d0 + t·az
-      double t0 = -h, t1 = h;
-      if (az != 0.0) {
-         double a = (-r - d0) / az, b = (r - d0) / az;
-         if (a > b) std::swap(a, b);
-         t0 = std::max(t0, a);
-         t1 = std::min(t1, b);
-         if (t0 > t1) return false;
-      } else if (std::fabs(d0) > r) {
-         return false;
-      }
-      const double norm = std::sqrt(ay * ay + az * az);
-      const auto extreme = [&](double slope) {  // max over t of slope·t + √(r² − d(t)²)
-         double t;
-         if (norm == 0.0) t = 0.0;  // the axis is along x: d constant
-         else if (az == 0.0) t = slope > 0 ? t1 : t0;
-         else t = (r * slope * (az > 0 ? 1.0 : -1.0) / norm - d0) / az;
-         t = std::clamp(t, t0, t1);
-         const double d = d0 + t * az;
-         return slope * t + std::sqrt(std::max(r * r - d * d, 0.0));
-      };
-      hi = p.centre[1] + extreme(ay);
-      lo = p.centre[1] - extreme(-ay);
-      return true;
-   }
-   default: {
-      const double w = p.half_width(1) + eps;
-      lo = p.centre[1] - w;
-      hi = p.centre[1] + w;
-      return true;
-   }
-   }
-}
 
 // ---- Bit rows -----------------------------------------------------------------------------------
 
@@ -670,11 +609,26 @@ SweptVolume swept_volume(const DenseGrid &grid, const SweepSamples &samples, con
       }
       boxes.push_back(renamed);
    }
-   // floor(x / resolution) + offset as DenseGrid::key_of, without the libm call. Row candidates
-   // only: contains() decides membership, and the boxes bound every key.
+   // floor(x / resolution) + offset as DenseGrid::key_of, without the libm call; and the first and
+   // last keys whose voxel centres lie at or above / at or below x. Row candidates only: contains()
+   // decides membership, and the boxes bound every key. (Growing a convex primitive by eps widens
+   // each row's interval by at least eps at each end, so the centres it contains lie well inside
+   // the grown interval and rounding here cannot drop one.)
    const double inverse = 1.0 / grid.resolution();
    const auto key = [inverse](double coordinate) noexcept {
       const double v = std::clamp(inverse * coordinate, -1e9, 1e9);
+      long k = static_cast<long>(v);
+      k -= v < static_cast<double>(k);
+      return k + DenseGrid::kKeyOffset;
+   };
+   const auto first_centre = [inverse](double coordinate) noexcept {  // ceil(x / res − ½)
+      const double v = std::clamp(inverse * coordinate - 0.5, -1e9, 1e9);
+      long k = static_cast<long>(v);
+      k += v > static_cast<double>(k);
+      return k + DenseGrid::kKeyOffset;
+   };
+   const auto last_centre = [inverse](double coordinate) noexcept {  // floor(x / res − ½)
+      const double v = std::clamp(inverse * coordinate - 0.5, -1e9, 1e9);
       long k = static_cast<long>(v);
       k -= v < static_cast<double>(k);
       return k + DenseGrid::kKeyOffset;
@@ -689,20 +643,38 @@ SweptVolume swept_volume(const DenseGrid &grid, const SweepSamples &samples, con
       const long x0 = bits.lo[0];
       double world[3];  // the candidate's centre in world order
       double ys[kRowChunk], los[kRowChunk], his[kRowChunk];
+      long starts[kRowChunk], ends[kRowChunk];
+      int which[kRowChunk];
       for (long kc = box.lo[2]; kc <= box.hi[2]; ++kc) {
          const double zc = grid.centre_of(kc);
          world[(axis + 2) % 3] = zc;
          double y_lo, y_hi;
-         if (!slice_y_range(shape.q, zc, eps, y_lo, y_hi)) continue;
-         const long kb_first = std::max(box.lo[1], key(y_lo)), kb_last = std::min(box.hi[1], key(y_hi));
+         if (!shape.slice(zc, y_lo, y_hi)) continue;
+         const long kb_first = std::max(box.lo[1], first_centre(y_lo)), kb_last = std::min(box.hi[1], last_centre(y_hi));
          for (long chunk = kb_first; chunk <= kb_last; chunk += kRowChunk) {
             const int count = static_cast<int>(std::min<long>(kRowChunk, kb_last - chunk + 1));
             for (int r = 0; r < count; ++r) ys[r] = grid.centre_of(chunk + r);
             shape.rows(ys, count, zc, los, his);
+            // Branch-free pass: keys, and whether every candidate is already marked (rows within
+            // two words); only the other rows go on to the scans.
+            int todo = 0;
             for (int r = 0; r < count; ++r) {
-               if (!(los[r] <= his[r])) continue;
-               const long a = std::max(box.lo[0], key(los[r])) - x0, e = std::min(box.hi[0], key(his[r])) - x0;
-               if (a > e) continue;
+               const long a = std::max(box.lo[0], first_centre(los[r])) - x0, e = std::min(box.hi[0], last_centre(his[r])) - x0;
+               const bool valid = los[r] <= his[r] && a <= e;
+               const long ac = valid ? a : 0, ec = valid ? e : 0;
+               const long w0 = ac >> 6, w1 = ec >> 6;
+               const uint64_t *row = bits.row(chunk + r, kc);
+               const uint64_t head = ~uint64_t{0} << (ac & 63), tail = ~uint64_t{0} >> (63 - (ec & 63));
+               const uint64_t m0 = w0 == w1 ? head & tail : head, m1 = w0 == w1 ? 0 : tail;
+               const bool covered = w1 - w0 <= 1 && ((~row[w0] & m0) | (~row[w1] & m1)) == 0;
+               starts[todo] = a;
+               ends[todo] = e;
+               which[todo] = r;
+               todo += valid && !covered;
+            }
+            for (int t = 0; t < todo; ++t) {
+               const int r = which[t];
+               const long a = starts[t], e = ends[t];
                world[(axis + 1) % 3] = ys[r];
                const auto test = [&](long i) {
                   world[axis] = grid.centre_of(i + x0);
@@ -782,9 +754,15 @@ SweptVolume swept_volume(const DenseGrid &grid, const SweepSamples &samples, con
       }
    }
 
-   // The contact neighbourhood leaves Λ_c: balls, x-rows, every candidate tested.
+   // The contact neighbourhood leaves Λ_c: balls, x-rows, every candidate tested. Contacts whose
+   // ball cannot reach the sweep's box are skipped (before any key arithmetic on their position).
    for (size_t i = 0; i < request.contact_count; ++i) {
       const PosedPrimitive ball = contact_ball(request.contacts[i], request.contact_radius);
+      bool reaches = true;
+      for (int c = 0; c < 3; ++c)
+         reaches = reaches && ball.centre[c] + request.contact_radius >= grid.centre_of(all.lo[c]) - grid.resolution() &&
+                   ball.centre[c] - request.contact_radius <= grid.centre_of(all.hi[c]) + grid.resolution();
+      if (!reaches) continue;
       const RowShape shape(ball, 0, eps);
       const double half[3] = {request.contact_radius, request.contact_radius, request.contact_radius};
       const KeyBox box = key_box(grid, ball.centre, half, eps);

@@ -96,12 +96,18 @@ void check_swept_volume_request(const HandModel &hand, const gaze_trajectory_t &
 SweepSamples sample_trajectory(const HandModel &hand, const gaze_trajectory_t &trajectory, double max_step);
 
 /// @brief Λ_c of `trajectory` over `grid` and its collision estimate: checks the request, samples,
-/// rasterises each primitive row by row (analytic interval per row, contains() on the few voxels
-/// near its ends), deduplicates in per-layer bitsets, removes the contact neighbourhood and sums κ.
-/// Parallel over z layers (oneTBB); κ is summed in key order, so results do not depend on the
-/// thread count. [thread-safe]
+/// rasterises each primitive row by row, removes the contact neighbourhood and sums κ.
+/// Rasterising: each primitive's rows run along the world axis closest to its long direction; per
+/// row an analytic interval of the primitive grown by a hair (sweep_epsilon()), then contains() only
+/// on the unmarked voxels nearest its ends, until one lies inside with that margin: the run between
+/// two such voxels is inside by convexity. Marks go to bitsets over the sweep's key box (one per row
+/// axis and thread, merged), so each voxel counts once and voxels already marked by an earlier
+/// sample cost nothing. κ uses CollisionAccumulator::add() (memoised per stored value, same sums).
+/// Parallel over primitives, then over z layers (oneTBB); κ is summed in key order, so results do
+/// not depend on the thread count. [thread-safe]
 /// @throws Error GAZE_ERROR_INVALID_ARGUMENT as check_swept_volume_request() and
-/// sample_trajectory(), and when the sweep leaves OctoMap's key range.
+/// sample_trajectory(), when the sweep leaves OctoMap's key range, or when its key box exceeds
+/// kMaxSweepWords.
 SweptVolume swept_volume(const HandModel &hand, const DenseGrid &grid, const gaze_trajectory_t &trajectory,
                          const SweptVolumeRequest &request);
 

@@ -223,6 +223,15 @@ TEST(SweptVolume, ContactExclusionRemovesExactlyTheVoxelsWithinTheRadius) {
    EXPECT_EQ(cut.excluded_count, all.voxels.size() - expected.size());
    EXPECT_GT(cut.excluded_count, 100u);
    EXPECT_EQ(cut.collision.swept_count, expected.size());
+
+   // A contact far from the sweep removes nothing (and is no error).
+   const gaze_contact_t far{1.0, {100.0, -50.0, 300.0}, {0, 0, 1}, 0, 0};
+   SweptVolumeRequest distant;
+   distant.contacts = &far;
+   distant.contact_count = 1;
+   const SweptVolume same = gaze::swept_volume(hand, grid, t, distant);
+   EXPECT_EQ(same.voxels, all.voxels);
+   EXPECT_EQ(same.excluded_count, 0u);
 }
 
 TEST(SweptVolume, ATrajectoryMovingTenVoxelsPerStepIsSubSampled) {
