@@ -12,6 +12,9 @@
 
 #include <tbb/info.h>
 
+#include <malloc.h>
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,11 +32,24 @@ double median(std::vector<double> v) {
    return v[v.size() / 2];
 }
 
+double cpu_now_ms() {
+   timespec t;
+   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+   return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+/// CPU time of the whole process (all threads) during the last time_ms call: on a shared machine the
+/// wall time includes waiting for the cores, the CPU time does not.
+double last_cpu_ms = 0;
+
 template <class Body>
 double time_ms(Body &&body) {
+   const double cpu = cpu_now_ms();
    const auto start = std::chrono::steady_clock::now();
    body();
-   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+   const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+   last_cpu_ms = cpu_now_ms() - cpu;
+   return wall;
 }
 
 octomap::Pointcloud to_octomap(const gaze::Scan &scan) {
@@ -43,9 +59,10 @@ octomap::Pointcloud to_octomap(const gaze::Scan &scan) {
    return cloud;
 }
 
-void print_runs(const char *what, const std::vector<double> &runs) {
+void print_runs(const char *what, const std::vector<double> &runs, const std::vector<double> &cpu = {}) {
    std::printf("  %s: median %.1f ms, runs", what, median(runs));
    for (double t : runs) std::printf(" %.1f", t);
+   if (!cpu.empty()) std::printf(" (CPU time, all threads: median %.1f ms)", median(cpu));
    std::printf("\n");
 }
 
@@ -62,6 +79,11 @@ void print_difference(const char *when, const octomap::OcTree &ours, const octom
                100.0 * d.equal_values / std::max<uint64_t>(1, d.classified - d.differing));
 }
 
+/// Freeing a tree leaves its hundreds of thousands of small blocks in glibc's fastbins; the next large
+/// allocation then consolidates them all, which cost up to a second inside whichever side ran next.
+/// Settle that debt outside the timed regions, for both sides.
+void settle_allocator() { malloc_trim(0); }
+
 /// The map a world model would own: the dense box over the workspace and the OcTree of record.
 struct Map {
    gaze::DenseGrid grid{kResolution, {-0.25, -0.25, -0.05}, {0.25, 0.25, 0.30}};
@@ -69,6 +91,7 @@ struct Map {
    void clear() {
       std::fill(grid.data(), grid.data() + grid.voxel_count(), gaze::kUnknownLogOdds);
       tree.clear();
+      settle_allocator();
    }
 };
 
@@ -96,17 +119,18 @@ int main() {
    gaze::DenseIntegrator integrator(map.grid, map.tree, gaze::MappingSensorModel{});
    integrator.integrate(first);
    gaze::IntegrationStats stats;
-   std::vector<double> ours_ms, convert_ms;
+   std::vector<double> ours_ms, ours_cpu, convert_ms;
    for (int r = 0; r < reps; ++r) {
       map.clear();
       ours_ms.push_back(time_ms([&] { stats = integrator.integrate(gaze::scan_from_depth_frame(frames[0].frame)); }));
+      ours_cpu.push_back(last_cpu_ms);
       convert_ms.push_back(time_ms([&] { (void)gaze::scan_from_depth_frame(frames[0].frame); }));
    }
    std::printf("  ours: %llu rays, %llu free + %llu occupied voxels, mark volume %llu voxels, near field %s\n",
                static_cast<unsigned long long>(stats.rays), static_cast<unsigned long long>(stats.free_voxels),
                static_cast<unsigned long long>(stats.occupied_voxels),
                static_cast<unsigned long long>(stats.scan_volume_voxels), stats.near_field ? "on" : "off");
-   print_runs("ours (frame -> scan -> grid + tree)", ours_ms);
+   print_runs("ours (frame -> scan -> grid + tree)", ours_ms, ours_cpu);
    print_runs("  of which frame -> scan", convert_ms);
 
    // For the record: the same without the near field (every ray traced from the origin).
@@ -116,22 +140,26 @@ int main() {
       options.near_field = false;
       gaze::DenseIntegrator tracing(plain.grid, plain.tree, gaze::MappingSensorModel{}, options);
       tracing.integrate(first);
-      std::vector<double> runs;
+      std::vector<double> runs, cpu;
       for (int r = 0; r < reps; ++r) {
          plain.clear();
          runs.push_back(time_ms([&] { tracing.integrate(gaze::scan_from_depth_frame(frames[0].frame)); }));
+         cpu.push_back(last_cpu_ms);
       }
-      print_runs("ours without the near field", runs);
+      print_runs("ours without the near field", runs, cpu);
    }
 
    // Baseline: insertPointCloud with default settings into an empty tree.
-   std::vector<double> baseline_ms;
+   std::vector<double> baseline_ms, baseline_cpu;
    octomap::OcTree reference(kResolution);
    for (int r = 0; r < reps; ++r) {
       reference.clear();
+      settle_allocator();
       baseline_ms.push_back(time_ms([&] { reference.insertPointCloud(first_cloud, first_origin); }));
+      baseline_cpu.push_back(last_cpu_ms);
    }
-   print_runs("insertPointCloud", baseline_ms);
+   print_runs("insertPointCloud", baseline_ms, baseline_cpu);
+   std::printf("  CPU-time ratio (load-independent): %.1f\n", median(baseline_cpu) / median(ours_cpu));
 
    std::printf("  memory: dense grid %.1f MB (%zu voxels); our OcTree %.1f MB (%zu nodes); insertPointCloud's "
                "OcTree %.1f MB (%zu nodes)\n",
@@ -144,16 +172,20 @@ int main() {
    print_difference("after 1 view", map.tree, reference);
 
    // Two more views into both maps (no longer empty).
-   std::vector<double> later_ms, later_baseline_ms;
+   settle_allocator();
+   std::vector<double> later_ms, later_cpu, later_baseline_ms;
    for (int v = 1; v < 3; ++v) {
       later_ms.push_back(time_ms([&] { integrator.integrate(gaze::scan_from_depth_frame(frames[v].frame)); }));
+      later_cpu.push_back(last_cpu_ms);
       const gaze::Scan scan = gaze::scan_from_depth_frame(frames[v].frame);
       const octomap::Pointcloud cloud = to_octomap(scan);
       const octomap::point3d origin(scan.origin[0], scan.origin[1], scan.origin[2]);
+      settle_allocator();
       later_baseline_ms.push_back(time_ms([&] { reference.insertPointCloud(cloud, origin); }));
    }
-   std::printf("  views 2 and 3 into the non-empty maps: ours %.1f, %.1f ms; insertPointCloud %.1f, %.1f ms\n",
-               later_ms[0], later_ms[1], later_baseline_ms[0], later_baseline_ms[1]);
+   std::printf("  views 2 and 3 into the non-empty maps: ours %.1f, %.1f ms (CPU %.1f, %.1f ms); insertPointCloud %.1f, "
+               "%.1f ms\n",
+               later_ms[0], later_ms[1], later_cpu[0], later_cpu[1], later_baseline_ms[0], later_baseline_ms[1]);
    const auto mismatch3 = gaze::test::compare_grid_tree(map.grid, map.tree);
    std::printf("  dense grid vs our OcTree after 3 views: %llu mismatches; our OcTree %.1f MB, insertPointCloud's %.1f MB\n",
                static_cast<unsigned long long>(mismatch3.mismatches), map.tree.memoryUsage() / 1e6,

@@ -111,6 +111,7 @@ struct DenseIntegrator::Scratch {
    MarkBuffer marks;                            ///< per-scan voxel states over the mark volume
    bool marks_dirty = false;                    ///< an integrate call failed before clearing them
    std::vector<std::vector<uint8_t>> pyramid;   ///< summaries of aligned cubes of 2, 4, … 32 voxels
+   NearFieldBuffers near_field;                 ///< per-pixel data of the near field
 };
 
 DenseIntegrator::~DenseIntegrator() = default;
@@ -289,7 +290,7 @@ IntegrationStats DenseIntegrator::integrate(const Scan &scan) {
    const double origin[3] = {o[0], o[1], o[2]};
    if (near.active) {
       const NearFieldScan input{&*scan.camera, origin, ends.data(), kinds.data(), n, resolution};
-      carve_near_field(near, input, reach, volume, clipped ? &outside_free : nullptr);
+      carve_near_field(near, input, reach, volume, clipped ? &outside_free : nullptr, scratch.near_field);
    }
 
    // 5. Free space along the rays (outside the near field), each voxel marked once however many rays

@@ -12,11 +12,7 @@ namespace gaze::mapping {
 
 namespace {
 
-/// A pixel's ray as the slab test needs it: the inverse of its direction (end − origin), NaN when the
-/// pixel has no integrated ray.
-struct PixelRay {
-   double inverse[3];
-};
+using PixelRay = NearFieldBuffers::PixelRay;
 
 /// Whether the segment from the origin along `ray` (t ∈ [0, 1]) passes through the interior of the cube
 /// whose corners relative to the origin are `lo` and `lo + size`.
@@ -68,7 +64,7 @@ NearField plan_near_field(const ScanCamera &camera, double resolution) {
 }
 
 void carve_near_field(const NearField &near, const NearFieldScan &scan, const KeyBox &reach, const MarkVolume &volume,
-                      tbb::enumerable_thread_specific<std::vector<uint64_t>> *outside) {
+                      tbb::enumerable_thread_specific<std::vector<uint64_t>> *outside, NearFieldBuffers &buffers) {
    const ScanCamera &camera = *scan.camera;
    const gaze_intrinsics_t &k = camera.intrinsics;
    const std::array<double, 9> &r = camera.rotation;
@@ -108,7 +104,8 @@ void carve_near_field(const NearField &near, const NearFieldScan &scan, const Ke
 
    // Per pixel: its ray's inverse direction, and a summed-area table of the pixels that have a ray.
    const size_t pixel_count = static_cast<size_t>(width) * height;
-   std::vector<PixelRay> pixel_rays(pixel_count);
+   std::vector<PixelRay> &pixel_rays = buffers.rays;
+   pixel_rays.resize(pixel_count);
    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixel_count, 4096), [&](const tbb::blocked_range<size_t> &range) {
       for (size_t i = range.begin(); i != range.end(); ++i) {
          const int32_t point = camera.point_of_pixel[i];
@@ -120,8 +117,10 @@ void carve_near_field(const NearField &near, const NearFieldScan &scan, const Ke
          }
       }
    });
-   std::vector<uint8_t> has_ray(pixel_count);  // one byte per pixel: what the common case reads
-   std::vector<uint32_t> with_ray((static_cast<size_t>(width) + 1) * (height + 1), 0);  // [v][u], one-based
+   std::vector<uint8_t> &has_ray = buffers.has_ray;  // one byte per pixel: what the common case reads
+   has_ray.resize(pixel_count);
+   std::vector<uint32_t> &with_ray = buffers.with_ray;  // [v][u], one-based
+   with_ray.assign((static_cast<size_t>(width) + 1) * (height + 1), 0);
    for (int v = 0; v < height; ++v) {
       uint32_t row_sum = 0;
       for (int u = 0; u < width; ++u) {
@@ -136,7 +135,9 @@ void carve_near_field(const NearField &near, const NearFieldScan &scan, const Ke
       return with_ray[(vb + 1) * w1 + ub + 1] - with_ray[va * w1 + ub + 1] - with_ray[(vb + 1) * w1 + ua] + with_ray[va * w1 + ua];
    };
    // The ideal ray of pixel (u, v), world frame, with unit optical depth: rx·x[u] + ry·y[v] + rz.
-   std::vector<double> pixel_x(width), pixel_y(height);
+   std::vector<double> &pixel_x = buffers.pixel_x, &pixel_y = buffers.pixel_y;
+   pixel_x.resize(width);
+   pixel_y.resize(height);
    for (int u = 0; u < width; ++u) pixel_x[u] = (u - k.cx) / k.fx;
    for (int v = 0; v < height; ++v) pixel_y[v] = (v - k.cy) / k.fy;
    // A pixel's integrated ray runs from the float origin to its float end point, within a fraction of a

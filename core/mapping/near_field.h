@@ -58,6 +58,18 @@ struct NearField {
 /// inactive plan when the camera does not describe its scan's pixels.
 NearField plan_near_field(const ScanCamera &camera, double resolution);
 
+/// @brief Per-pixel buffers of carve_near_field, kept across scans (a multi-megabyte allocation per
+/// call can cost more than the carving: it may make malloc consolidate every small block freed since).
+struct NearFieldBuffers {
+   struct PixelRay {
+      double inverse[3];  ///< 1 / (end − origin) of the pixel's ray; NaN when the pixel has none
+   };
+   std::vector<PixelRay> rays;
+   std::vector<uint8_t> has_ray;
+   std::vector<uint32_t> with_ray;   ///< summed-area table of has_ray, (width + 1) × (height + 1)
+   std::vector<double> pixel_x, pixel_y;
+};
+
 /// @brief Inputs of carve_near_field.
 struct NearFieldScan {
    const ScanCamera *camera;
@@ -72,6 +84,6 @@ struct NearFieldScan {
 /// it holds the voxel, else appended (packed) to `outside` (which may then not be null).
 /// @note Writes plain bytes: run it while no other pass writes the marks.
 void carve_near_field(const NearField &near, const NearFieldScan &scan, const KeyBox &reach, const MarkVolume &volume,
-                      tbb::enumerable_thread_specific<std::vector<uint64_t>> *outside);
+                      tbb::enumerable_thread_specific<std::vector<uint64_t>> *outside, NearFieldBuffers &buffers);
 
 } // namespace gaze::mapping
