@@ -16,6 +16,9 @@ if(GAZE_PCL_INCLUDE_DIR AND GAZE_PCL_COMMON_LIBRARY AND GAZE_PCL_IO_LIBRARY AND 
   add_executable(gaze_io_pcl_compat_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_pcl_compat.cpp)
   target_include_directories(gaze_io_pcl_compat_tests SYSTEM PRIVATE ${GAZE_PCL_INCLUDE_DIR})
   target_include_directories(gaze_io_pcl_compat_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+  if(GAZE_SANITIZE)
+    target_compile_definitions(gaze_io_pcl_compat_tests PRIVATE GAZE_SANITIZE_BUILD=1)
+  endif()
   target_link_libraries(gaze_io_pcl_compat_tests PRIVATE gaze_core Eigen3::Eigen ${GAZE_PCL_IO_LIBRARY}
                         ${GAZE_PCL_IO_PLY_LIBRARY} ${GAZE_PCL_COMMON_LIBRARY} GTest::gtest_main)
   gtest_discover_tests(gaze_io_pcl_compat_tests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -100,12 +100,17 @@ TEST(PclCompat, PclLoadsOurPcdWithTheViewpoint) {
 
 TEST(PclCompat, PclLoadsOurEmptyAndOrganizedPcds) {
    TempDir dir;
+#if !defined(GAZE_SANITIZE_BUILD)
+   // PCL 1.13's loader binds a reference to element 0 of the empty point vector (its templates,
+   // compiled into this test): undefined behaviour that UBSan stops, though harmless in practice.
+   // The sanitizer build checks our side of the empty file in test_point_cloud_file.cpp instead.
    for (PcdEncoding encoding : {PcdEncoding::ascii, PcdEncoding::binary}) {
       save_pcd(PointCloudData{}, dir.file("empty.pcd"), encoding);
       pcl::PointCloud<pcl::PointXYZ> empty;
       EXPECT_EQ(pcl::io::loadPCDFile(dir.file("empty.pcd"), empty), 0);
       EXPECT_EQ(empty.size(), 0u);
    }
+#endif
    PointCloudData organized = sample_cloud(true);
    organized.height = 4;
    save_pcd(organized, dir.file("organized.pcd"), PcdEncoding::binary);
