@@ -657,7 +657,7 @@ SweptVolume swept_volume(const DenseGrid &grid, const SweepSamples &samples, con
             shape.rows(ys, count, zc, los, his);
             // Branch-free pass: keys, and whether every candidate is already marked (rows within
             // two words); only the other rows go on to the scans.
-            int todo = 0;
+            int pending = 0;
             for (int r = 0; r < count; ++r) {
                const long a = std::max(box.lo[0], first_centre(los[r])) - x0, e = std::min(box.hi[0], last_centre(his[r])) - x0;
                const bool valid = los[r] <= his[r] && a <= e;
@@ -667,12 +667,12 @@ SweptVolume swept_volume(const DenseGrid &grid, const SweepSamples &samples, con
                const uint64_t head = ~uint64_t{0} << (ac & 63), tail = ~uint64_t{0} >> (63 - (ec & 63));
                const uint64_t m0 = w0 == w1 ? head & tail : head, m1 = w0 == w1 ? 0 : tail;
                const bool covered = w1 - w0 <= 1 && ((~row[w0] & m0) | (~row[w1] & m1)) == 0;
-               starts[todo] = a;
-               ends[todo] = e;
-               which[todo] = r;
-               todo += valid && !covered;
+               starts[pending] = a;
+               ends[pending] = e;
+               which[pending] = r;
+               pending += valid && !covered;
             }
-            for (int t = 0; t < todo; ++t) {
+            for (int t = 0; t < pending; ++t) {
                const int r = which[t];
                const long a = starts[t], e = ends[t];
                world[(axis + 1) % 3] = ys[r];
