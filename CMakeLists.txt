@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(gaze VERSION 0.1.0 DESCRIPTION "Active vision for dexterous grasping" LANGUAGES C CXX)
+project(gaze VERSION 0.2.0 DESCRIPTION "Active vision for dexterous grasping" LANGUAGES C CXX)
 
 option(GAZE_BUILD_TESTS "Build the test suite" ON)
 option(GAZE_BUILD_BENCH "Build the benchmarks" ON)

@@ -6,13 +6,14 @@
 #
 #   P/include/gaze/*.h, host/, ext/    the plugin ABI and gaze.h          component devel
 #   P/include/gaze/sdk/plugin.hpp      the header-only C++ SDK            component devel
-#   P/lib/libgaze.so.0.1.0, .so.0      the C API                          component runtime
+#   P/lib/libgaze.so.0.2.0, .so.0      the C API                          component runtime
 #   P/lib/libgaze.so                   link-time name                     component devel
 #   P/lib/gaze/plugins/*.so            the plugins (gaze_add_plugin)      component plugins
 #   P/bin/gaze-validate                conformance checker                component validator
 #   P/lib/cmake/gaze/                  gazeConfig.cmake & co.             component devel
 #   P/lib/pkgconfig/gaze.pc                                               component devel
 #   P/share/gaze/python/gaze/          the ctypes package (PYTHONPATH)    component python
+#   P/share/gaze/hands/*.json          hand descriptions (gaze.data_path) component python
 include(CMakePackageConfigHelpers)
 
 set(GAZE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaze CACHE STRING
@@ -72,6 +73,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/gaze
         COMPONENT python
         FILES_MATCHING PATTERN "*.py"
         PATTERN "__pycache__" EXCLUDE)
+# The data files beside it: gaze.data_path("hands/...") finds them from the package's place.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/hands
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/gaze
+        COMPONENT python)
 
 # ---- CMake package --------------------------------------------------------------------------------
 install(EXPORT gazeTargets
@@ -90,8 +95,8 @@ configure_package_config_file(
   INSTALL_DESTINATION ${GAZE_INSTALL_CMAKEDIR}
   PATH_VARS CMAKE_INSTALL_INCLUDEDIR GAZE_PACKAGE_PLUGIN_DIR GAZE_PACKAGE_BIN_DIR GAZE_INSTALL_PYTHONDIR)
 
-# While the major version is 0 a minor release may break the ABI (version.h), so a request for 0.1
-# accepts only 0.1.x; from 1.0 on the major version decides.
+# While the major version is 0 a minor release may break the ABI (version.h), so a request for 0.2
+# accepts only 0.2.x; from 1.0 on the major version decides.
 if(PROJECT_VERSION_MAJOR EQUAL 0)
   set(_gaze_compatibility SameMinorVersion)
 else()

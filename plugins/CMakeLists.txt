@@ -1,2 +1,3 @@
 add_subdirectory(sdk)
 add_subdirectory(utility-random)
+add_subdirectory(utility-information-gain)

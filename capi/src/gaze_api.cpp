@@ -13,6 +13,7 @@
 
 #include <gaze/ext/utility.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -282,6 +283,50 @@ GAZE_API gaze_status_t gaze_world_save(const gaze_world_t *world, const char *pa
       require(world, "world");
       require(path, "path");
       gaze::save_world_file(*world->world, path);
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_load(gaze_world_t *world, const char *path) {
+   return guarded([&] {
+      require(path, "path");
+      const gaze::WorldLoadReport report = gaze::load_world_file(*checked_world(world)->world, path);
+      world->last_report = gaze::world_load_report_to_json(report).dump();
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_hand_info(const gaze_world_t *world, gaze_hand_info_t *info) {
+   return guarded([&] {
+      require(world, "world");
+      require(info, "info");
+      *info = world->world->hand_info();
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_hand_primitives(const gaze_world_t *world, const gaze_pose_t *wrist,
+                                                  const double *joints, uint32_t joint_count,
+                                                  gaze_primitive_t *primitives, uint32_t capacity,
+                                                  uint32_t *primitive_count) {
+   return guarded([&] {
+      require(world, "world");
+      require(wrist, "wrist");
+      require(primitive_count, "primitive_count");
+      const std::vector<gaze_primitive_t> posed = world->world->hand_primitives(*wrist, joints, joint_count);
+      *primitive_count = static_cast<uint32_t>(posed.size());
+      if (capacity < posed.size())
+         gaze::fail(GAZE_ERROR_INVALID_ARGUMENT, "primitives: capacity " + std::to_string(capacity) + " is below the hand's " +
+                                                     std::to_string(posed.size()) + " primitives");
+      if (!posed.empty()) require(primitives, "primitives");
+      std::copy(posed.begin(), posed.end(), primitives);
+   });
+}
+
+GAZE_API gaze_status_t gaze_world_swept_volume(const gaze_world_t *world, const gaze_swept_volume_query_t *query,
+                                               const gaze_voxel_sink_t *sink, gaze_collision_estimate_t *estimate) {
+   return guarded([&] {
+      require(world, "world");
+      require(query, "query");
+      require(estimate, "estimate");
+      *estimate = world->world->swept_volume(*query, sink).estimate();
    });
 }
 

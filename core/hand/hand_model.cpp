@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <map>
@@ -353,7 +354,12 @@ HandModel HandModel::from_json(const nlohmann::json &d, const std::string &sourc
 
 HandModel HandModel::load(const std::string &path) {
    std::ifstream in(path, std::ios::binary);
-   if (!in) fail(GAZE_ERROR_IO, "hand description " + path + " cannot be opened for reading");
+   if (!in) {
+      std::error_code ignored;
+      if (!std::filesystem::exists(path, ignored))
+         fail(GAZE_ERROR_NOT_FOUND, "hand description " + path + " does not exist");
+      fail(GAZE_ERROR_IO, "hand description " + path + " cannot be opened for reading");
+   }
    std::ostringstream text;
    text << in.rdbuf();
    if (in.bad()) fail(GAZE_ERROR_IO, "hand description " + path + " cannot be read");

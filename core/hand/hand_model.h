@@ -94,7 +94,7 @@ public:
    /// lower > upper, a coupling to an unknown, fixed or itself coupled joint, a duplicate name, a
    /// parent that is no link, more than one root, or a link cycle.
    static HandModel from_json(const nlohmann::json &description, const std::string &source = "hand description");
-   /// @brief Reads a description file. @throws Error GAZE_ERROR_IO when it cannot be read,
+   /// @brief Reads a description file. @throws Error GAZE_ERROR_NOT_FOUND when it does not exist, GAZE_ERROR_IO when it cannot be read,
    /// GAZE_ERROR_CONFIG when it is not JSON or fails from_json's checks.
    static HandModel load(const std::string &path);
 

@@ -32,11 +32,6 @@
 
 namespace gaze {
 
-/// @brief Default radius around each contact whose voxels leave Λ_c: one phalanx radius, so the
-/// object surface a planned finger touches (and slightly penetrates) is not counted as collision.
-/// Provisional, an option.
-inline constexpr double kDefaultContactRadius = 0.01;
-
 /// @brief Most samples one trajectory may expand to (a guard against absurd trajectories).
 inline constexpr uint64_t kMaxSweepSamples = 1000000;
 

@@ -58,6 +58,26 @@ bool before(const Candidate &a, const Candidate &b) {
    return a.p < b.p;  // equidistant points: lexicographic, so the choice never depends on input order
 }
 
+gaze_vec3_t centroid_of(const std::vector<Point3f> &points, const std::vector<uint32_t> &members) {
+   double sum[3] = {0.0, 0.0, 0.0};
+   for (const uint32_t i : members)
+      for (int a = 0; a < 3; ++a) sum[a] += points[i][a];
+   const double m = static_cast<double>(members.size());
+   return {sum[0] / m, sum[1] / m, sum[2] / m};
+}
+
+double distance_between(const gaze_vec3_t &a, const gaze_vec3_t &b) {
+   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+   return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+std::vector<std::vector<uint32_t>> all_indices(size_t n) {
+   std::vector<std::vector<uint32_t>> one(1);
+   one[0].resize(n);
+   for (size_t i = 0; i < n; ++i) one[0][i] = static_cast<uint32_t>(i);
+   return one;
+}
+
 std::string metres(double v) {
    std::ostringstream os;
    os.precision(3);
@@ -155,6 +175,14 @@ nlohmann::json segmentation_report_to_json(const SegmentationReport &r) {
 ObjectCloud::ObjectCloud(const PerceptionConfig &config) : config_(config) { check_perception_config(config_); }
 
 SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin) {
+   return merge(xyz, sensor_origin, true);
+}
+
+SegmentationReport ObjectCloud::merge_object_points(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin) {
+   return merge(xyz, sensor_origin, false);
+}
+
+SegmentationReport ObjectCloud::merge(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin, bool segment) {
    if (xyz.size() % 3 != 0) {
       std::ostringstream os;
       os << "xyz has " << xyz.size() << " floats, not a multiple of 3 (x y z per point)";
@@ -181,7 +209,7 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
       r.object_points = points_.size();
       r.points_without_normal = without_normal_;
       r.points_without_curvature = without_curvature_;
-      r.summary = summarise(r, c.table.enabled);
+      r.summary = summarise(r, segment && c.table.enabled);
       return r;
    };
 
@@ -219,7 +247,7 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
    // 2. The table: RANSAC plane about the table axis; drop its inliers (and, optionally, what lies below).
    std::vector<uint32_t> above;  // indices into `view`
    above.reserve(view.size());
-   if (c.table.enabled) {
+   if (segment && c.table.enabled) {
       const perception_detail::PlaneFit fit = perception_detail::fit_table_plane(view, c.table, c.workspace_centre, r.ransac_seed);
       PlaneReport &p = r.plane;
       p.attempted = fit.attempted;
@@ -251,14 +279,17 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
    if (above.empty()) return finish(SegmentationOutcome::nothing_left);
 
    // 3. The object: the cluster within the size limits whose centroid is nearest the workspace centre
-   // (ties: the larger, then the one with the lowest voxel).
+   // (ties: the larger, then the one with the lowest voxel). Points that are already the object's
+   // (merge_object_points) form one cluster.
    std::vector<Point3f> remaining;
    remaining.reserve(above.size());
    for (const uint32_t i : above) remaining.push_back(view[i]);
-   const std::vector<std::vector<uint32_t>> clusters = perception_detail::euclidean_clusters(remaining, c.cluster.tolerance);
+   const std::vector<std::vector<uint32_t>> clusters =
+       segment ? perception_detail::euclidean_clusters(remaining, c.cluster.tolerance) : all_indices(remaining.size());
    r.clusters = clusters.size();
-   const std::vector<uint32_t> *chosen = nullptr;
-   for (const std::vector<uint32_t> &cluster : clusters) {
+   const std::vector<uint32_t> *chosen = segment ? nullptr : &clusters.front();
+   for (size_t k = 0; segment && k < clusters.size(); ++k) {
+      const std::vector<uint32_t> &cluster = clusters[k];
       if (cluster.size() < c.cluster.min_size) {
          ++r.clusters_too_small;
          continue;
@@ -267,14 +298,8 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
          ++r.clusters_too_large;
          continue;
       }
-      double sum[3] = {0.0, 0.0, 0.0};
-      for (const uint32_t i : cluster)
-         for (int a = 0; a < 3; ++a) sum[a] += remaining[i][a];
-      const double m = static_cast<double>(cluster.size());
-      const gaze_vec3_t centroid = {sum[0] / m, sum[1] / m, sum[2] / m};
-      const double dx = centroid.x - c.workspace_centre.x, dy = centroid.y - c.workspace_centre.y,
-                   dz = centroid.z - c.workspace_centre.z;
-      const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const gaze_vec3_t centroid = centroid_of(remaining, cluster);
+      const double distance = distance_between(centroid, c.workspace_centre);
       if (distance > c.cluster.max_centre_distance) {
          ++r.clusters_too_far;
          continue;
@@ -285,6 +310,10 @@ SegmentationReport ObjectCloud::segment_and_merge(const std::vector<float> &xyz,
          r.cluster_distance = distance;
          r.cluster_centroid = centroid;
       }
+   }
+   if (!segment && !chosen->empty()) {
+      r.cluster_centroid = centroid_of(remaining, *chosen);
+      r.cluster_distance = distance_between(r.cluster_centroid, c.workspace_centre);
    }
    if (chosen == nullptr) return finish(SegmentationOutcome::no_cluster);
    r.cluster_found = true;

@@ -142,6 +142,10 @@ public:
    /// 2³² points, or the origin is not finite. Nothing else throws: degenerate views are reported.
    SegmentationReport segment_and_merge(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin);
 
+   /// @brief Γ ⊎= γ for points that already are the object's (a saved Γ, a segmented cloud from
+   /// elsewhere): segment_and_merge() without the table and cluster steps (thinning, dedup, normals
+   /// and curvatures as there). Throws as segment_and_merge().
+   SegmentationReport merge_object_points(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin);
    /// @brief The settings in use.
    const PerceptionConfig &config() const noexcept { return config_; }
    /// @brief |Γ|.
@@ -180,6 +184,8 @@ public:
    void clear() noexcept;
 
 private:
+   SegmentationReport merge(const std::vector<float> &xyz, const gaze_vec3_t &sensor_origin, bool segment);
+
    PerceptionConfig config_;
    std::vector<ObjectPoint> points_;
    std::vector<gaze_vec3_t> view_origins_;

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace gaze {
 
@@ -86,24 +87,35 @@ gaze_status_t world_object_cloud(const gaze_host_t *, const gaze_world_ref_t *wo
       if (status != GAZE_OK) fail(known_error(status), "the cloud sink refused Γ");
    });
 }
-// The hand model joins the host with the grasp synthesizers; until then these say so.
-gaze_status_t no_hand_info(const gaze_host_t *, gaze_hand_info_t *, gaze_message_t *m) {
-   write_message(m, "the hand model is not available in this gaze host");
-   return GAZE_ERROR_NOT_AVAILABLE;
+gaze_status_t world_hand_info(const gaze_host_t *, const gaze_world_ref_t *world, gaze_hand_info_t *info,
+                              gaze_message_t *m) {
+   return serve(m, [&] {
+      require_out(info, "info");
+      *info = require_world(world).hand_info();
+   });
 }
-gaze_status_t no_hand_primitives(const gaze_host_t *, const gaze_pose_t *, const double *, uint32_t,
-                                 const gaze_primitive_sink_t *, gaze_message_t *m) {
-   write_message(m, "the hand model is not available in this gaze host");
-   return GAZE_ERROR_NOT_AVAILABLE;
+gaze_status_t world_hand_primitives(const gaze_host_t *, const gaze_world_ref_t *world, const gaze_pose_t *wrist,
+                                    const double *joints, uint32_t joint_count, const gaze_primitive_sink_t *sink,
+                                    gaze_message_t *m) {
+   return serve(m, [&] {
+      require_out(wrist, "wrist");
+      if (!sink || !sink->push) fail(GAZE_ERROR_INVALID_ARGUMENT, "sink is NULL or has no push function");
+      const std::vector<gaze_primitive_t> primitives = require_world(world).hand_primitives(*wrist, joints, joint_count);
+      const gaze_status_t status = sink->push(sink, primitives.data(), static_cast<uint32_t>(primitives.size()));
+      if (status != GAZE_OK) fail(known_error(status), "the primitive sink refused the hand's primitives");
+   });
 }
-gaze_status_t no_swept_volume(const gaze_host_t *, const gaze_world_ref_t *, const gaze_swept_volume_query_t *,
-                              const gaze_voxel_sink_t *, gaze_collision_estimate_t *, gaze_message_t *m) {
-   write_message(m, "swept volumes need the hand model, which is not available in this gaze host");
-   return GAZE_ERROR_NOT_AVAILABLE;
+gaze_status_t world_swept_volume(const gaze_host_t *, const gaze_world_ref_t *world, const gaze_swept_volume_query_t *query,
+                                 const gaze_voxel_sink_t *sink, gaze_collision_estimate_t *estimate, gaze_message_t *m) {
+   return serve(m, [&] {
+      require_out(query, "query");
+      const SweptVolume result = require_world(world).swept_volume(*query, sink);
+      if (estimate) *estimate = result.estimate();
+   });
 }
 
-const gaze_host_world_t kWorld = {world_info,   world_visible_set,  world_occupancy, world_object_cloud,
-                                  no_hand_info, no_hand_primitives, no_swept_volume};
+const gaze_host_world_t kWorld = {world_info,      world_visible_set,     world_occupancy,   world_object_cloud,
+                                  world_hand_info, world_hand_primitives, world_swept_volume};
 
 const void *get_extension(const gaze_host_t *, const char *id) { return host_extension(id); }
 

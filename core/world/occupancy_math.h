@@ -228,6 +228,11 @@ struct CollisionParameters {
    double p_unknown = 0.5;                          ///< p of an unknown voxel, classified model
 };
 
+/// @brief Default radius around each contact whose voxels leave Λ_c: one phalanx radius, so the
+/// object surface a planned finger touches (and slightly penetrates) is not counted as collision.
+/// Provisional, an option.
+inline constexpr double kDefaultContactRadius = 0.01;
+
 /// @brief Throws GAZE_ERROR_INVALID_ARGUMENT naming `what`.<field> unless p_free and p_unknown lie
 /// in [0, 1] and the model is one of the enumerators.
 void check_collision_parameters(const CollisionParameters &parameters,

@@ -61,7 +61,9 @@ World::World(const WorldConfig &config)
     : config_(checked(config)), sensor_(config.sensor),
       tree_(std::make_unique<octomap::OcTree>(config.resolution)),
       grid_(config.resolution, config.workspace_min, config.workspace_max),
-      integrator_(std::make_unique<DenseIntegrator>(grid_, *tree_, mapping_model(config))), cloud_(config.perception) {}
+      integrator_(std::make_unique<DenseIntegrator>(grid_, *tree_, mapping_model(config))), cloud_(config.perception) {
+   if (!config_.hand.empty()) hand_ = std::make_unique<const HandModel>(HandModel::load(config_.hand));
+}
 
 World::~World() = default;
 
@@ -152,6 +154,9 @@ void World::visible_set(const gaze_visibility_query_t &q, const gaze_voxel_sink_
    }
    if (q.method != GAZE_VISIBILITY_RAY_CAST && q.method != GAZE_VISIBILITY_PROJECTION)
       fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: method " + std::to_string(q.method) + " is not a gaze_visibility_method_t");
+   if (q.outside_occluders < GAZE_OCCLUDERS_NON_FREE || q.outside_occluders > GAZE_OCCLUDERS_NONE)
+      fail(GAZE_ERROR_INVALID_ARGUMENT,
+           "visibility query: outside_occluders " + std::to_string(q.outside_occluders) + " is not a gaze_outside_occluders_t");
 
    if (!region) {
       for (uint32_t i = 0; summaries && i < q.view_count; ++i) summaries[i] = gaze_visibility_summary_t{};
@@ -161,6 +166,7 @@ void World::visible_set(const gaze_visibility_query_t &q, const gaze_voxel_sink_
    request.ray_width = q.ray_width;
    request.ray_height = q.ray_height;
    request.method = q.method == GAZE_VISIBILITY_PROJECTION ? VisibilityMethod::kProjection : VisibilityMethod::kRayTraversal;
+   request.outside_occluders = static_cast<OutsideOccluders>(q.outside_occluders);
    request.occupancy_threshold_log_odds = static_cast<float>(sensor_.occupancy_threshold);
    VisibilityResult result = compute_visible_sets(grid_, *region, q.intrinsics, poses, request);
 
@@ -220,6 +226,106 @@ void World::occupancy(const gaze_vec3_t *points, uint64_t count, float *log_odds
       if (log_odds) log_odds[i] = DenseGrid::known(value) ? value : 0.0f;
       if (classes) classes[i] = static_cast<gaze_voxel_class_t>(c);
    }
+}
+
+const HandModel &World::require_hand(const char *what) const {
+   if (!hand_)
+      fail(GAZE_ERROR_NOT_AVAILABLE, std::string(what) + ": this world has no hand model (set \"hand\" in the world config "
+                                                         "to a gaze.hand/1 file)");
+   return *hand_;
+}
+
+gaze_hand_info_t World::hand_info() const {
+   const HandModel &hand = require_hand("hand_info");
+   return {static_cast<uint32_t>(hand.joint_count()), static_cast<uint32_t>(hand.link_count()), hand.name().c_str()};
+}
+
+std::vector<gaze_primitive_t> World::hand_primitives(const gaze_pose_t &wrist, const double *joints, uint32_t joint_count) const {
+   const HandModel &hand = require_hand("hand_primitives");
+   if (joint_count > 0 && !joints) fail(GAZE_ERROR_INVALID_ARGUMENT, "hand_primitives: joints is NULL with a count");
+   check_pose(wrist, "hand_primitives: wrist");
+   hand.check_joints(joints, joint_count, "hand_primitives: joints");
+   return hand.primitives(wrist, std::vector<double>(joints, joints + joint_count));
+}
+
+SweptVolume World::swept_volume(const gaze_swept_volume_query_t &q, const gaze_voxel_sink_t *sink) const {
+   const HandModel &hand = require_hand("swept_volume");
+   if (!q.trajectory) fail(GAZE_ERROR_INVALID_ARGUMENT, "swept_volume: query.trajectory is NULL");
+   if (q.contact_count > 0 && !q.contacts) fail(GAZE_ERROR_INVALID_ARGUMENT, "swept_volume: query.contacts is NULL with a count");
+   if (std::isnan(q.contact_radius) || std::isnan(q.p_free) || std::isnan(q.p_unknown))
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "swept_volume: contact_radius, p_free and p_unknown must not be NaN (negative: the world's)");
+   SweptVolumeRequest request;
+   request.contacts = q.contacts;
+   request.contact_count = q.contact_count;
+   request.contact_radius = q.contact_radius < 0 ? config_.contact_radius : q.contact_radius;
+   request.collision = config_.collision;
+   if (q.p_free >= 0) request.collision.p_free = q.p_free;
+   if (q.p_unknown >= 0) request.collision.p_unknown = q.p_unknown;
+   check_collision_parameters(request.collision, "swept_volume: query");
+   request.sensor = sensor_;
+   request.collect_voxels = sink && sink->push;
+   SweptVolume result = gaze::swept_volume(hand, grid_, *q.trajectory, request);
+   if (!request.collect_voxels) return result;
+
+   std::vector<gaze_voxel_t> voxels;
+   voxels.reserve(result.voxels.size());
+   for (const VoxelKey &k : result.voxels) {
+      float value = kUnknownLogOdds;
+      if (grid_.contains(k[0], k[1], k[2])) value = grid_.at(grid_.index(k[0], k[1], k[2]));
+      voxels.push_back({{grid_.centre_of(k[0]), grid_.centre_of(k[1]), grid_.centre_of(k[2])},
+                        DenseGrid::known(value) ? value : 0.0f,
+                        static_cast<gaze_voxel_class_t>(classify(value, sensor_))});
+   }
+   const gaze_status_t status = sink->push(sink, 0, voxels.data(), voxels.size());
+   if (status != GAZE_OK) fail(known_error(status), "swept_volume: the voxel sink stopped the query");
+   return result;
+}
+
+uint64_t World::replace_map(octomap::OcTree &&tree, const std::string &source) {
+   if (tree.getResolution() != config_.resolution)
+      fail(GAZE_ERROR_INVALID_ARGUMENT, source + ": map resolution " + std::to_string(tree.getResolution()) +
+                                            " m differs from this world's " + std::to_string(config_.resolution) +
+                                            " m (create the world with the file's resolution)");
+   // The tree of record keeps this world's sensor model; the file stores only nodes.
+   tree_->swapContent(tree);
+   tree_->setProbHit(config_.sensor.prob_hit);
+   tree_->setProbMiss(config_.sensor.prob_miss);
+   tree_->setClampingThresMin(config_.sensor.clamping_min);
+   tree_->setClampingThresMax(config_.sensor.clamping_max);
+   tree_->setOccupancyThres(config_.sensor.occupancy_threshold);
+
+   // The mirror from the leaves inside the workspace; a pruned leaf covers 2^(16 - depth) voxels per axis.
+   std::fill(grid_.data(), grid_.data() + grid_.voxel_count(), kUnknownLogOdds);
+   const auto &lo = grid_.min_key();
+   const auto &size = grid_.size();
+   uint64_t set = 0;
+   const auto key = [](long k) { return static_cast<octomap::key_type>(k); };
+   const octomap::OcTreeKey bbx_min(key(lo[0]), key(lo[1]), key(lo[2]));
+   const octomap::OcTreeKey bbx_max(key(lo[0] + size[0] - 1), key(lo[1] + size[1] - 1), key(lo[2] + size[2] - 1));
+   for (auto it = tree_->begin_leafs_bbx(bbx_min, bbx_max), end = tree_->end_leafs_bbx(); it != end; ++it) {
+      const long span = 1L << (tree_->getTreeDepth() - it.getDepth());
+      const octomap::OcTreeKey base = it.getIndexKey();  // the leaf's lowest key
+      const float value = it->getLogOdds();
+      long from[3], to[3];
+      for (int a = 0; a < 3; ++a) {
+         from[a] = std::max<long>(base[a], lo[a]);
+         to[a] = std::min<long>(base[a] + span, lo[a] + size[a]);
+      }
+      for (long z = from[2]; z < to[2]; ++z)
+         for (long y = from[1]; y < to[1]; ++y)
+            for (long x = from[0]; x < to[0]; ++x) {
+               grid_.at(grid_.index(x, y, z)) = value;
+               ++set;
+            }
+   }
+   return set;
+}
+
+SegmentationReport World::replace_object_cloud(const std::vector<float> &xyz, const gaze_vec3_t &viewpoint) {
+   ObjectCloud fresh(config_.perception);  // built aside: a failure leaves Γ as it was
+   SegmentationReport report = fresh.merge_object_points(xyz, viewpoint);
+   cloud_ = std::move(fresh);
+   return report;
 }
 
 } // namespace gaze

@@ -3,6 +3,8 @@
 /// @brief The world model: the OctoMap Λ of record, its dense mirror over the workspace, and the
 /// object cloud Γ; what each captured view changes, and the queries the utilities need.
 
+#include "core/hand/hand_model.h"
+#include "core/hand/swept_volume.h"
 #include "core/mapping/dense_grid.h"
 #include "core/mapping/dense_integrator.h"
 #include "core/perception/object_cloud.h"
@@ -11,6 +13,7 @@
 #include <gaze/host/world.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace octomap {
@@ -30,7 +33,8 @@ struct IntegrationReport {
 /// while anything reads; reads (const functions) are safe from several threads at once.
 class World {
 public:
-   /// @brief An empty world (every voxel unknown, Γ empty). Throws as check_world_config does.
+   /// @brief An empty world (every voxel unknown, Γ empty). Throws as check_world_config does, and
+   /// as HandModel::load for config.hand (GAZE_ERROR_NOT_FOUND / IO / CONFIG naming the file).
    explicit World(const WorldConfig &config = {});
    ~World();
    World(const World &) = delete;
@@ -56,6 +60,28 @@ public:
    /// dense mirror are looked up in the OctoMap.
    void occupancy(const gaze_vec3_t *points, uint64_t count, float *log_odds, gaze_voxel_class_t *classes) const;
 
+   /// @brief The hand of config.hand, or nullptr when the world has none.
+   const HandModel *hand() const noexcept { return hand_.get(); }
+   /// @brief Joint and link counts and name of the hand. @throws GAZE_ERROR_NOT_AVAILABLE without one.
+   gaze_hand_info_t hand_info() const;
+   /// @brief The hand's collision primitives at `wrist` with `joints` (checked: pose, count, limits).
+   /// @throws GAZE_ERROR_NOT_AVAILABLE without a hand, GAZE_ERROR_INVALID_ARGUMENT naming the argument.
+   std::vector<gaze_primitive_t> hand_primitives(const gaze_pose_t &wrist, const double *joints, uint32_t joint_count) const;
+   /// @brief Λ_c of the query's trajectory over the dense mirror and its collision estimate under both
+   /// models (SPEC.md Alg. 4, Eqs. 15–16); its voxels go to `sink` (when not NULL) as view 0.
+   /// Negative contact_radius / p_free / p_unknown take the world's config.
+   /// @throws GAZE_ERROR_NOT_AVAILABLE without a hand, GAZE_ERROR_INVALID_ARGUMENT as
+   /// check_swept_volume_request names it.
+   SweptVolume swept_volume(const gaze_swept_volume_query_t &query, const gaze_voxel_sink_t *sink) const;
+
+   /// @brief Replaces Λ by a validated OctoMap tree of this world's resolution (the mirror is rebuilt
+   /// from it) and returns how many finest-level voxels of the mirror it set. `source` names it.
+   /// @throws GAZE_ERROR_INVALID_ARGUMENT naming `source` when the resolution differs.
+   uint64_t replace_map(octomap::OcTree &&tree, const std::string &source);
+   /// @brief Replaces Γ by the object points of a file (one view seen from `viewpoint`; non-finite
+   /// points dropped; normals and curvatures re-estimated). @return the merge report.
+   SegmentationReport replace_object_cloud(const std::vector<float> &xyz, const gaze_vec3_t &viewpoint);
+
    const WorldConfig &config() const noexcept { return config_; }
    const DenseGrid &grid() const noexcept { return grid_; }
    const octomap::OcTree &tree() const noexcept { return *tree_; }
@@ -64,6 +90,7 @@ public:
 
 private:
    IntegrationReport integrate(const Scan &scan);
+   const HandModel &require_hand(const char *what) const;
 
    WorldConfig config_;
    SensorLogOdds sensor_;
@@ -71,6 +98,7 @@ private:
    DenseGrid grid_;
    std::unique_ptr<DenseIntegrator> integrator_;
    ObjectCloud cloud_;
+   std::unique_ptr<const HandModel> hand_;
    uint32_t frames_ = 0;
 };
 

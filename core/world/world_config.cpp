@@ -82,13 +82,16 @@ void check_world_config(const WorldConfig &c) {
    check_sensor_model(c.sensor, "world.sensor");
    if (std::isnan(c.max_range)) fail(GAZE_ERROR_INVALID_ARGUMENT, "world.max_range is NaN (use a negative value for no limit)");
    check_collision_parameters(c.collision, "world.collision");
+   if (!(std::isfinite(c.contact_radius) && c.contact_radius >= 0))
+      fail(GAZE_ERROR_INVALID_ARGUMENT, "world.collision.contact_radius " + std::to_string(c.contact_radius) +
+                                            " must be a finite number ≥ 0 (metres)");
 }
 
 WorldConfig world_config_from_json(const json &j) {
    WorldConfig c;
    const std::string path = "world";
    refuse_unknown_keys(j, path, {"resolution", "workspace_min", "workspace_max", "sensor", "max_range",
-                                 "information_update", "collision", "perception"});
+                                 "collision", "perception", "hand"});
    c.resolution = number(j, path, "resolution", c.resolution);
    c.workspace_min = point(j, path, "workspace_min", c.workspace_min);
    c.workspace_max = point(j, path, "workspace_max", c.workspace_max);
@@ -103,16 +106,11 @@ WorldConfig world_config_from_json(const json &j) {
       c.sensor.clamping_max = number(s, sp, "clamping_max", c.sensor.clamping_max);
       c.sensor.occupancy_threshold = number(s, sp, "occupancy_threshold", c.sensor.occupancy_threshold);
    }
-   if (j.contains("information_update")) {
-      const json &v = j.at("information_update");
-      if (v == "clamped") c.information_update = UpdateMode::clamped;
-      else if (v == "unclamped") c.information_update = UpdateMode::unclamped;
-      else config_error(path + ".information_update", "expected \"clamped\" or \"unclamped\", got " + v.dump());
-   }
+
    if (j.contains("collision")) {
       const json &s = j.at("collision");
       const std::string cp = path + ".collision";
-      refuse_unknown_keys(s, cp, {"model", "p_free", "p_unknown"});
+      refuse_unknown_keys(s, cp, {"model", "p_free", "p_unknown", "contact_radius"});
       if (s.contains("model")) {
          const json &v = s.at("model");
          if (v == "literal") c.collision.model = CollisionModel::literal;
@@ -121,6 +119,12 @@ WorldConfig world_config_from_json(const json &j) {
       }
       c.collision.p_free = number(s, cp, "p_free", c.collision.p_free);
       c.collision.p_unknown = number(s, cp, "p_unknown", c.collision.p_unknown);
+      c.contact_radius = number(s, cp, "contact_radius", c.contact_radius);
+   }
+   if (j.contains("hand")) {
+      const json &v = j.at("hand");
+      if (!v.is_string()) config_error(path + ".hand", "expected the path of a gaze.hand/1 file (or \"\" for none), got " + v.dump());
+      c.hand = v.get<std::string>();
    }
    if (j.contains("perception")) c.perception = perception_config_from_json(j.at("perception"));
    as_config_error([&] { check_world_config(c); });
@@ -138,11 +142,12 @@ json world_config_to_json(const WorldConfig &c) {
                  {"clamping_max", c.sensor.clamping_max},
                  {"occupancy_threshold", c.sensor.occupancy_threshold}}},
                {"max_range", c.max_range},
-               {"information_update", c.information_update == UpdateMode::clamped ? "clamped" : "unclamped"},
                {"collision",
                 {{"model", collision_model_name(c.collision.model)},
                  {"p_free", c.collision.p_free},
-                 {"p_unknown", c.collision.p_unknown}}},
+                 {"p_unknown", c.collision.p_unknown},
+                 {"contact_radius", c.contact_radius}}},
+               {"hand", c.hand},
                {"perception", perception_config_to_json(c.perception)}};
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <array>
+#include <string>
 
 namespace gaze {
 
@@ -19,13 +20,15 @@ struct WorldConfig {
    std::array<double, 3> workspace_max{0.25, 0.25, 0.38};
    SensorModel sensor;                                 ///< OctoMap's inverse sensor model
    double max_range = -1.0;                            ///< metres; rays beyond mark free space only; < 0: none
-   UpdateMode information_update = UpdateMode::clamped;  ///< Eq. 8 clamped (default) or unclamped
    CollisionParameters collision;                      ///< SPEC.md gap 8
+   double contact_radius = kDefaultContactRadius;      ///< metres: Λ_c leaves out voxels this near a final contact
+   std::string hand;                                   ///< gaze.hand/1 file for swept volumes; empty: no hand
    PerceptionConfig perception;                        ///< table, cluster, merge, normals
 };
 
 /// @brief Throws GAZE_ERROR_INVALID_ARGUMENT naming the field: resolution ≤ 0 or NaN, a workspace
-/// box that is empty, not finite or outside OctoMap's key range at this resolution, a bad sensor model.
+/// box that is empty, not finite or outside OctoMap's key range at this resolution, a bad sensor model,
+/// a negative or non-finite contact radius. (The hand file is read, and checked, by World.)
 void check_world_config(const WorldConfig &config);
 
 /// @brief Reads a config; absent keys keep their defaults. Unknown keys, wrong types and values out of

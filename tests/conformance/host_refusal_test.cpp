@@ -41,7 +41,7 @@ void expect_refused(const std::string &path, gaze_status_t status, std::initiali
 }
 
 TEST(HostRefusal, WrongAbiMajorNamesBothVersionsAndSaysRebuild) {
-   expect_refused(fixture("fixture_wrong_abi_major"), GAZE_ERROR_ABI_MISMATCH, {"1.0.0", "0.1.0", "rebuild"});
+   expect_refused(fixture("fixture_wrong_abi_major"), GAZE_ERROR_ABI_MISMATCH, {"1.0.0", "0.2.0", "rebuild"});
 }
 
 TEST(HostRefusal, MissingEntrySymbolSaysWhatToDefine) {

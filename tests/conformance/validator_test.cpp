@@ -104,7 +104,7 @@ TEST(Validator, JsonReportParsesAndListsEveryCheck) {
    EXPECT_EQ(run.exit_code, 0) << run.output << run.errors;
    const nlohmann::json report = nlohmann::json::parse(run.output);
    EXPECT_EQ(report.at("plugin"), random_plugin());
-   EXPECT_EQ(report.at("abi"), "0.1.0");
+   EXPECT_EQ(report.at("abi"), "0.2.0");
    ASSERT_EQ(report.at("checks").size(), names.size());
    for (size_t i = 0; i < names.size(); ++i) {
       const nlohmann::json &check = report["checks"][i];
@@ -169,7 +169,7 @@ TEST_P(ValidatorCatches, TheBrokenRuleByName) {
 INSTANTIATE_TEST_SUITE_P(
    Fixtures, ValidatorCatches,
    ::testing::Values(
-      Case{"fixture_wrong_abi_major", "loads", "failed", {"1.0.0", "0.1.0", "rebuild"}},
+      Case{"fixture_wrong_abi_major", "loads", "failed", {"1.0.0", "0.2.0", "rebuild"}},
       Case{"fixture_no_entry", "loads", "failed", {"gaze_plugin_entry"}},
       Case{"fixture_undefined_symbol", "loads", "failed", {"undefined symbol", "gaze_fixture_function_no_library_defines"}},
       Case{"fixture_not_elf", "loads", "failed", {"not a shared object"}},

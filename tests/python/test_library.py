@@ -126,7 +126,7 @@ class LookupFailureTest(unittest.TestCase):
             """), GAZE_LIBRARY=str(plugins[0]))
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("gaze_abi_version", result.stdout)
-        self.assertIn("ABI 0.1", result.stdout)
+        self.assertIn("ABI 0.2", result.stdout)
 
     @unittest.skipUnless(shutil.which("cc"), "needs a C compiler")
     def test_abi_mismatch_names_both_versions(self):
@@ -151,7 +151,7 @@ class LookupFailureTest(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("GAZE_ERROR_ABI_MISMATCH", result.stdout)
         self.assertIn("0.7.3", result.stdout)
-        self.assertIn("0.1", result.stdout)
+        self.assertIn("0.2", result.stdout)
 
 
 if __name__ == "__main__":

@@ -18,10 +18,12 @@ from .errors import (
     IoError, LibraryError, NotAvailableError, NotFoundError, OutOfMemoryError, PluginFaultError,
     PluginLoadError, StateError)
 from .geometry import Pose, View, hemisphere_views, look_at
+from .hand import (DEFAULT_HAND, CollisionEstimate, Contact, HandInfo, Primitive, SweptVoxel,
+                   Waypoint, data_path)
 from .world import VisibilitySummary, World, WorldInfo
 from ._types import gaze_grasp_t as Grasp, gaze_intrinsics_t as Intrinsics
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 
 def abi_version():
@@ -31,7 +33,7 @@ def abi_version():
 
 
 def library_version():
-    """libgaze.so's release string, e.g. "0.1.0" (loads the library)."""
+    """libgaze.so's release string, e.g. "0.2.0" (loads the library)."""
     from . import _lib
     raw = _lib.lib().gaze_library_version()
     return raw.decode("utf-8", "replace") if raw else ""
@@ -54,6 +56,8 @@ __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
     "World", "WorldInfo", "VisibilitySummary",
+    "HandInfo", "Primitive", "Waypoint", "Contact", "CollisionEstimate", "SweptVoxel",
+    "data_path", "DEFAULT_HAND",
     "Pose", "View", "look_at", "hemisphere_views", "Grasp", "Intrinsics",
     "GazeError", "InvalidArgumentError", "NotFoundError", "NotAvailableError", "ConfigError",
     "AbiMismatchError", "PluginLoadError", "PluginFaultError", "IoError", "StateError",

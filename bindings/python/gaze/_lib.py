@@ -22,7 +22,7 @@ from . import _types as T
 from .errors import AbiMismatchError, LibraryError, error_from_status
 
 #: the ABI (major, minor) this package was written for: capi/include/gaze/version.h
-ABI_VERSION = (0, 1)
+ABI_VERSION = (0, 2)
 #: the soname the build produces
 SONAME = "libgaze.so.0"
 
@@ -93,6 +93,17 @@ FUNCTIONS = [
       POINTER(T.gaze_voxel_class_t)],
      T.gaze_status_t, _check_status),
     ("gaze_world_save", [T.gaze_world_p, c_char_p], T.gaze_status_t, _check_status),
+    ("gaze_world_load", [T.gaze_world_p, c_char_p], T.gaze_status_t, _check_status),
+    ("gaze_world_hand_info", [T.gaze_world_p, POINTER(T.gaze_hand_info_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_hand_primitives",
+     [T.gaze_world_p, POINTER(T.gaze_pose_t), POINTER(c_double), c_uint32,
+      POINTER(T.gaze_primitive_t), c_uint32, POINTER(c_uint32)],
+     T.gaze_status_t, _check_status),
+    ("gaze_world_swept_volume",
+     [T.gaze_world_p, POINTER(T.gaze_swept_volume_query_t), POINTER(T.gaze_voxel_sink_t),
+      POINTER(T.gaze_collision_estimate_t)],
+     T.gaze_status_t, _check_status),
     # utilities
     ("gaze_utility_evaluate",
      [T.gaze_instance_p, POINTER(T.gaze_utility_request_t), POINTER(c_double), c_uint32],
@@ -180,7 +191,7 @@ def _bind(cdll, path, name, argtypes, restype, errcheck):
         func = getattr(cdll, name)
     except AttributeError:
         raise LibraryError(
-            "%s has no function %s: this gaze package needs %s (library release 0.1.x); "
+            "%s has no function %s: this gaze package needs %s (library release 0.2.x); "
             "rebuild libgaze.so or point GAZE_LIBRARY at a matching one."
             % (path, name, _expected()),
             name=name, path=path) from None

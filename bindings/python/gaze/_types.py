@@ -41,6 +41,10 @@ GAZE_REGION_OBJECT_BOX = 0
 GAZE_REGION_BOX = 1
 GAZE_REGION_VOXELS = 2
 
+GAZE_OCCLUDERS_NON_FREE = 0
+GAZE_OCCLUDERS_OCCUPIED = 1
+GAZE_OCCLUDERS_NONE = 2
+
 GAZE_VISIBILITY_RAY_CAST = 0
 GAZE_VISIBILITY_PROJECTION = 1
 
@@ -149,13 +153,46 @@ class gaze_visibility_query_t(Structure):
                 ("region", gaze_region_kind_t), ("method", gaze_visibility_method_t),
                 ("box_min", gaze_vec3_t), ("box_max", gaze_vec3_t),
                 ("voxel_centres", POINTER(gaze_vec3_t)), ("voxel_count", c_uint64),
-                ("clamp_predicted_update", c_int32), ("reserved", c_int32)]
+                ("clamp_predicted_update", c_int32), ("outside_occluders", c_int32)]
 
 
 class gaze_visibility_summary_t(Structure):
     _fields_ = [("visible_count", c_uint64), ("unknown_count", c_uint64),
                 ("free_count", c_uint64), ("occupied_count", c_uint64),
                 ("entropy_sum", c_double), ("information_sum", c_double)]
+
+
+class gaze_voxel_t(Structure):
+    _fields_ = [("centre", gaze_vec3_t), ("log_odds", c_float),
+                ("voxel_class", gaze_voxel_class_t)]
+
+
+class gaze_voxel_sink_t(Structure):
+    pass
+
+
+# gaze_status_t (*push)(const gaze_voxel_sink_t *, uint32_t view_position, const gaze_voxel_t *, uint64_t)
+gaze_voxel_push_t = CFUNCTYPE(gaze_status_t, POINTER(gaze_voxel_sink_t), c_uint32,
+                              POINTER(gaze_voxel_t), c_uint64)
+gaze_voxel_sink_t._fields_ = [("context", c_void_p), ("push", gaze_voxel_push_t)]
+
+
+class gaze_hand_info_t(Structure):
+    _fields_ = [("joint_count", c_uint32), ("link_count", c_uint32), ("name", c_char_p)]
+
+
+class gaze_collision_estimate_t(Structure):
+    _fields_ = [("swept_count", c_uint64), ("unknown_count", c_uint64),
+                ("free_count", c_uint64), ("occupied_count", c_uint64),
+                ("kappa_literal", c_double), ("kappa_classified", c_double),
+                ("p_collision_literal", c_double), ("p_collision_classified", c_double)]
+
+
+class gaze_swept_volume_query_t(Structure):
+    _fields_ = [("trajectory", POINTER(gaze_trajectory_t)),
+                ("contacts", POINTER(gaze_contact_t)), ("contact_count", c_uint32),
+                ("reserved", c_uint32), ("contact_radius", c_double),
+                ("p_free", c_double), ("p_unknown", c_double)]
 
 
 # ---- gaze.h: opaque handles, each its own pointer type --------------------------------------
@@ -199,7 +236,8 @@ STRUCTS = {cls.__name__: cls for cls in (
     gaze_intrinsics_t, gaze_depth_frame_t, gaze_cloud_t, gaze_contact_t, gaze_primitive_t,
     gaze_waypoint_t, gaze_trajectory_t, gaze_grasp_t, gaze_grasp_outcome_t,
     gaze_component_info_t, gaze_utility_request_t, gaze_world_info_t, gaze_visibility_query_t,
-    gaze_visibility_summary_t)}
+    gaze_visibility_summary_t, gaze_voxel_t, gaze_voxel_sink_t, gaze_hand_info_t,
+    gaze_collision_estimate_t, gaze_swept_volume_query_t)}
 
 __all__ = [name for name in dir() if name.startswith(("gaze_", "GAZE_"))] + ["STRUCTS"]
 del ctypes

@@ -28,6 +28,8 @@ from . import _types as T
 from .context import _c_path, _uint, _views_array
 from .errors import InternalError, InvalidArgumentError, StateError
 from .geometry import Pose, View
+from .hand import (CollisionEstimate, HandInfo, SweptVoxel, contacts_array,
+                   primitive_from_struct, trajectory_struct)
 
 __all__ = ["World", "WorldInfo", "VisibilitySummary", "CARMINE_1_09", "VOXEL_CLASS_NAMES"]
 
@@ -43,6 +45,8 @@ CARMINE_1_09 = {"width": 640, "height": 480, "fx": 583.0, "fy": 579.0, "cx": 319
                 "min_range": 0.35, "max_range": 1.4}
 
 _METHODS = {"ray_cast": T.GAZE_VISIBILITY_RAY_CAST, "projection": T.GAZE_VISIBILITY_PROJECTION}
+_OCCLUDERS = {"non_free": T.GAZE_OCCLUDERS_NON_FREE, "occupied": T.GAZE_OCCLUDERS_OCCUPIED,
+              "none": T.GAZE_OCCLUDERS_NONE}
 
 _FLOAT32 = ("f", "<f", "=f", "@f")
 _FLOAT64 = ("d", "<d", "=d", "@d")
@@ -384,13 +388,16 @@ class World:
 
     # -- queries -------------------------------------------------------------------------------
     def visible_sets(self, views, ray_width=320, ray_height=240, region="object_box",
-                     method="ray_cast", clamped=True, intrinsics=None):
+                     method="ray_cast", clamped=True, intrinsics=None,
+                     outside_occluders="non_free"):
         """The visible set's sums for each of `views` (gaze.View, gaze.Pose, (position,
         quaternion) pairs or an N x 7 float64 buffer), as VisibilitySummary objects.
 
         `region`: "object_box" (Λ_object), ("box", (x, y, z), (x, y, z)) or ("voxels", centres);
         `method`: "ray_cast" or "projection"; `clamped`: Eq. 8 with the map's clamping;
-        `intrinsics`: the camera (None: Carmine 1.09, 640x480), scaled to the ray image.
+        `intrinsics`: the camera (None: Carmine 1.09, 640x480), scaled to the ray image;
+        `outside_occluders`: which voxels outside the region occlude, "non_free" (SPEC.md: unknown
+        and occupied), "occupied" or "none" (ray cast only).
         """
         handle = self._handle()
         view_array = _views_array(views)
@@ -406,6 +413,10 @@ class World:
                                        % (", ".join(map(repr, _METHODS)), method))
         query.method = _METHODS[method]
         query.clamp_predicted_update = 1 if clamped else 0
+        if outside_occluders not in _OCCLUDERS:
+            raise InvalidArgumentError("outside_occluders must be one of %s, got %r"
+                                       % (", ".join(map(repr, _OCCLUDERS)), outside_occluders))
+        query.outside_occluders = _OCCLUDERS[outside_occluders]
         if isinstance(region, str) and region == "object_box":
             query.region = T.GAZE_REGION_OBJECT_BOX
         elif isinstance(region, (tuple, list)) and len(region) == 3 and region[0] == "box":
@@ -453,6 +464,97 @@ class World:
     def save(self, path):
         """Saves by extension: .ot / .bt (Λ), .pcd / .ply (Γ with normals)."""
         self._lib.gaze_world_save(self._handle(), _c_path(path))
+
+    def load(self, path):
+        """Loads by extension after gaze's own validation: .ot / .bt replace Λ (same resolution
+        as this world), .pcd / .ply replace Γ. Returns the load report (a dict). A malformed file
+        raises gaze.IOError naming the file and the byte or line, and changes nothing."""
+        self._lib.gaze_world_load(self._handle(), _c_path(path))
+        return self.last_report
+
+    # -- the hand ------------------------------------------------------------------------------
+    def hand_info(self):
+        """HandInfo of the world's hand (config "hand"); gaze.NotAvailableError without one."""
+        info = T.gaze_hand_info_t()
+        self._lib.gaze_world_hand_info(self._handle(), byref(info))
+        return HandInfo(name=(info.name or b"").decode("utf-8", "replace"),
+                        joint_count=int(info.joint_count), link_count=int(info.link_count))
+
+    def hand_primitives(self, wrist, joints):
+        """The hand's collision primitives (gaze.Primitive) with the wrist at `wrist` and the
+        actuated joints at `joints` (radians, within the limits)."""
+        handle = self._handle()
+        pose = _pose(wrist, "wrist")
+        values = (ctypes.c_double * max(1, len(joints)))(*[float(v) for v in joints])
+        count = ctypes.c_uint32(0)
+        capacity = 64
+        while True:
+            out = (T.gaze_primitive_t * capacity)()
+            try:
+                self._lib.gaze_world_hand_primitives(handle, byref(pose), values, len(joints),
+                                                     out, capacity, byref(count))
+                break
+            except InvalidArgumentError:
+                if count.value <= capacity:
+                    raise
+                capacity = count.value
+        return [primitive_from_struct(out[i]) for i in range(count.value)]
+
+    def swept_volume(self, trajectory, contacts=(), contact_radius=None, p_free=None,
+                     p_unknown=None, voxels=False):
+        """Λ_c of a reach-to-grasp `trajectory` (Waypoint or (wrist, joints) pairs) minus the
+        voxels within `contact_radius` of `contacts`, and its collision estimate under both
+        models (CollisionEstimate). None takes the world's config. `voxels=True` also returns
+        Λ_c's voxels (SweptVoxel each) in the estimate."""
+        handle = self._handle()
+        struct, keep = trajectory_struct(trajectory, _pose)
+        contact_array, contact_count = contacts_array(contacts)
+        query = T.gaze_swept_volume_query_t()
+        query.trajectory = ctypes.pointer(struct)
+        query.contacts = ctypes.cast(contact_array, ctypes.POINTER(T.gaze_contact_t))
+        query.contact_count = contact_count
+
+        def optional(value, what):
+            if value is None:
+                return -1.0
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise InvalidArgumentError("%s must be a number or None, got %r"
+                                           % (what, value)) from None
+            if not value >= 0.0:  # negative or NaN: the C call would read it as "default"
+                raise InvalidArgumentError("%s must be >= 0, got %r" % (what, value))
+            return value
+
+        query.contact_radius = optional(contact_radius, "contact_radius")
+        query.p_free = optional(p_free, "p_free")
+        query.p_unknown = optional(p_unknown, "p_unknown")
+        collected = []
+
+        def push(_sink, _view, data, count):
+            for i in range(count):
+                v = data[i]
+                collected.append(SweptVoxel((v.centre.x, v.centre.y, v.centre.z),
+                                            float(v.log_odds),
+                                            VOXEL_CLASS_NAMES.get(int(v.voxel_class), "unknown")))
+            return 0
+
+        sink = None
+        if voxels:
+            sink = T.gaze_voxel_sink_t()
+            sink.push = T.gaze_voxel_push_t(push)
+        estimate = T.gaze_collision_estimate_t()
+        self._lib.gaze_world_swept_volume(handle, byref(query),
+                                          byref(sink) if sink is not None else None,
+                                          byref(estimate))
+        del keep, contact_array, sink
+        return CollisionEstimate(
+            swept_count=int(estimate.swept_count), unknown_count=int(estimate.unknown_count),
+            free_count=int(estimate.free_count), occupied_count=int(estimate.occupied_count),
+            kappa_literal=estimate.kappa_literal, kappa_classified=estimate.kappa_classified,
+            p_collision_literal=estimate.p_collision_literal,
+            p_collision_classified=estimate.p_collision_classified,
+            voxels=tuple(collected))
 
 
 def _world_handle(world):

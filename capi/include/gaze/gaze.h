@@ -34,7 +34,7 @@ typedef struct gaze_world gaze_world_t;
 /** The plugin ABI version this library implements (and requires of plugins). [thread-safe] */
 GAZE_API gaze_version_t gaze_abi_version(void);
 
-/** The library's release, "0.1.0". Static storage. [thread-safe] */
+/** The library's release, "0.2.0". Static storage. [thread-safe] */
 GAZE_API const char *gaze_library_version(void);
 
 /** The message of the last failed call on this thread, "" when none. Valid until the next gaze call
@@ -127,9 +127,11 @@ GAZE_API const char *gaze_instance_config(const gaze_instance_t *instance);
 /** Creates a world (occupancy map Λ at `resolution`, its dense mirror over the workspace box, an empty
  *  object cloud Γ) from `config_json` (NULL means "{}": 2.5 mm voxels, OctoMap's sensor model). Keys:
  *  resolution, workspace_min, workspace_max, sensor {prob_hit, prob_miss, clamping_min, clamping_max,
- *  occupancy_threshold}, max_range, information_update ("clamped" | "unclamped"), collision {model,
- *  p_free, p_unknown}, perception {...}; an unknown key or a bad value fails with GAZE_ERROR_CONFIG
- *  naming its path ("world.sensor.prob_hit"). See docs/world.md. */
+ *  occupancy_threshold}, max_range, collision {model,
+ *  p_free, p_unknown, contact_radius}, hand (path of a gaze.hand/1 file, for swept volumes),
+ *  perception {...}; an unknown key or a bad value fails with GAZE_ERROR_CONFIG naming its path
+ *  ("world.sensor.prob_hit"); an unreadable hand file with GAZE_ERROR_NOT_FOUND / IO / CONFIG naming
+ *  it. See docs/world.md. */
 GAZE_API gaze_status_t gaze_world_create(const char *config_json, gaze_world_t **world);
 
 /** Destroys the world. NULL is a no-op. The world must not be in use by a running call. */
@@ -147,8 +149,9 @@ GAZE_API gaze_status_t gaze_world_integrate_depth(gaze_world_t *world, const gaz
  *  counted; a non-finite origin fails naming it). */
 GAZE_API gaze_status_t gaze_world_integrate_cloud(gaze_world_t *world, const gaze_cloud_t *cloud);
 
-/** What the last integrate call did, as JSON ({frame, map: {rays, dropped, free_voxels, ...},
- *  segmentation: {...}}); "{}" before the first. Owned by the world, valid until the next integrate. */
+/** What the last integrate or load call did, as JSON (integrate: {frame, map: {rays, dropped,
+ *  free_voxels, ...}, segmentation: {...}}; load: {path, kind, ...}); "{}" before the first. Owned by
+ *  the world, valid until the next integrate or load. */
 GAZE_API const char *gaze_world_last_report(const gaze_world_t *world);
 
 /** Fills `*info`. */
@@ -168,6 +171,32 @@ GAZE_API gaze_status_t gaze_world_occupancy(const gaze_world_t *world, const gaz
 /** Saves by extension: `.ot` (Λ, checkpoint), `.bt` (Λ, for octovis), `.pcd` or `.ply` (Γ with
  *  normals). The file appears whole or not at all. */
 GAZE_API gaze_status_t gaze_world_save(const gaze_world_t *world, const char *path);
+
+/** Loads by extension, each file validated by gaze before any library parses it: `.ot` / `.bt`
+ *  replace Λ (the file's resolution must be the world's; `.bt` voxels get the clamping bounds), `.pcd`
+ *  / `.ply` replace Γ by the file's points (one view from its VIEWPOINT; normals and curvatures
+ *  re-estimated). A malformed file fails with GAZE_ERROR_IO naming the file and the byte or line,
+ *  and changes nothing. */
+GAZE_API gaze_status_t gaze_world_load(gaze_world_t *world, const char *path);
+
+/** The world's hand (config "hand"): joint and link counts, name (owned by the world).
+ *  GAZE_ERROR_NOT_AVAILABLE when the world has none. */
+GAZE_API gaze_status_t gaze_world_hand_info(const gaze_world_t *world, gaze_hand_info_t *info);
+
+/** Forward kinematics: the hand's collision primitives at `wrist` with `joints` (`joint_count` =
+ *  hand_info's joint_count, within the limits) into `primitives` (caller-owned, `capacity`
+ *  entries); `*primitive_count` is set to the hand's count even when `capacity` is too small (then
+ *  GAZE_ERROR_INVALID_ARGUMENT and nothing is written). */
+GAZE_API gaze_status_t gaze_world_hand_primitives(const gaze_world_t *world, const gaze_pose_t *wrist,
+                                                  const double *joints, uint32_t joint_count,
+                                                  gaze_primitive_t *primitives, uint32_t capacity,
+                                                  uint32_t *primitive_count);
+
+/** Λ_c of `query->trajectory` and its collision estimate under both models (SPEC.md Alg. 4,
+ *  Eqs. 15–16) into `*estimate`; Λ_c's voxels go to `sink` (may be NULL) as view 0, during the
+ *  call, from the calling thread. Needs a hand (GAZE_ERROR_NOT_AVAILABLE otherwise). */
+GAZE_API gaze_status_t gaze_world_swept_volume(const gaze_world_t *world, const gaze_swept_volume_query_t *query,
+                                               const gaze_voxel_sink_t *sink, gaze_collision_estimate_t *estimate);
 
 /* ---- utilities -------------------------------------------------------------------------------- */
 

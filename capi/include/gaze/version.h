@@ -17,7 +17,7 @@ typedef struct gaze_version {
 } gaze_version_t;
 
 #define GAZE_ABI_VERSION_MAJOR 0
-#define GAZE_ABI_VERSION_MINOR 1
+#define GAZE_ABI_VERSION_MINOR 2
 #define GAZE_ABI_VERSION_PATCH 0
 
 /** Initialiser for the version field of every root struct. */

@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 # Brings gaze::plugin_sdk (which needs nlohmann_json, found by the package) and gaze_add_plugin().
-find_package(gaze 0.1 CONFIG REQUIRED)
+find_package(gaze 0.2 CONFIG REQUIRED)
 
 # A MODULE library in <build>/lib/gaze/plugins that exports only gaze_plugin_entry, links
 # gaze::plugin_sdk, refuses undefined symbols, installs to <prefix>/lib/gaze/plugins.

@@ -10,9 +10,9 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 
-# 0.1 accepts any 0.1.x and nothing else: while gaze's major version is 0, each minor release may
+# 0.2 accepts any 0.2.x and nothing else: while gaze's major version is 0, each minor release may
 # change the plugin ABI, and the host refuses a plugin built against another major.minor.
-find_package(gaze 0.1 CONFIG REQUIRED)
+find_package(gaze 0.2 CONFIG REQUIRED)
 
 # A MODULE library: loaded with dlopen, never linked. gaze::abi carries only the include directory
 # of the C headers; the plugin links nothing of gaze.

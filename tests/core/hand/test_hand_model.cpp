@@ -257,7 +257,7 @@ TEST(HandModel, MalformedDescriptionsAreRefusedNamingTheKey) {
 }
 
 TEST(HandModel, LoadReportsUnreadableAndInvalidFiles) {
-   EXPECT_TRUE(throws_error(GAZE_ERROR_IO, {"/nonexistent/hand.json"}, [] { HandModel::load("/nonexistent/hand.json"); }));
+   EXPECT_TRUE(throws_error(GAZE_ERROR_NOT_FOUND, {"/nonexistent/hand.json"}, [] { HandModel::load("/nonexistent/hand.json"); }));
    const std::string path = ::testing::TempDir() + "gaze_bad_hand.json";
    std::ofstream(path) << "{\"format\": \"gaze.hand/1\",";
    EXPECT_TRUE(throws_error(GAZE_ERROR_CONFIG, {"gaze_bad_hand.json", "not valid JSON"}, [&] { HandModel::load(path); }));

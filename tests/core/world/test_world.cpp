@@ -159,11 +159,10 @@ TEST(World, AnEmptyViewIsAValidObservation) {
 
 TEST(WorldConfig, ReadsJsonAndRefusesMistakesNamingTheKeyPath) {
    const WorldConfig c = world_config_from_json(nlohmann::json::parse(
-      R"({"resolution": 0.004, "sensor": {"prob_hit": 0.65}, "collision": {"model": "classified"}, "information_update": "unclamped"})"));
+      R"({"resolution": 0.004, "sensor": {"prob_hit": 0.65}, "collision": {"model": "classified"}})"));
    EXPECT_DOUBLE_EQ(c.resolution, 0.004);
    EXPECT_DOUBLE_EQ(c.sensor.prob_hit, 0.65);
    EXPECT_EQ(c.collision.model, CollisionModel::classified);
-   EXPECT_EQ(c.information_update, UpdateMode::unclamped);
    EXPECT_EQ(world_config_to_json(world_config_from_json(world_config_to_json(c))), world_config_to_json(c));
    EXPECT_TRUE(test::throws_error(GAZE_ERROR_CONFIG, {"world.sensor.prob_hot", "unknown key"},
                                   [] { world_config_from_json(nlohmann::json::parse(R"({"sensor": {"prob_hot": 0.7}})")); }));

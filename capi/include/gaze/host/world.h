@@ -57,6 +57,13 @@ enum {
    GAZE_REGION_VOXELS = 2       /**< an explicit voxel set such as Λ_c, by centre */
 };
 
+typedef int32_t gaze_outside_occluders_t;
+enum {
+   GAZE_OCCLUDERS_NON_FREE = 0,  /**< SPEC.md: every non-free voxel of the map occludes, unknown included */
+   GAZE_OCCLUDERS_OCCUPIED = 1,  /**< outside the region only occupied voxels occlude */
+   GAZE_OCCLUDERS_NONE = 2       /**< only the region's own voxels occlude */
+};
+
 typedef int32_t gaze_visibility_method_t;
 enum {
    GAZE_VISIBILITY_RAY_CAST = 0,   /**< exact 3D DDA per ray (the reference rule of SPEC.md) */
@@ -75,7 +82,7 @@ typedef struct gaze_visibility_query {
    const gaze_vec3_t *voxel_centres;  /**< for GAZE_REGION_VOXELS */
    uint64_t voxel_count;
    int32_t clamp_predicted_update;    /**< 1: Eq. 8 with the map's clamping (default); 0: unclamped */
-   int32_t reserved;
+   gaze_outside_occluders_t outside_occluders;  /**< which voxels outside the region occlude (ray cast only) */
 } gaze_visibility_query_t;
 
 /** Per view: the sums a utility needs (Eqs. 7–13). */
@@ -129,8 +136,8 @@ typedef struct gaze_swept_volume_query {
    const gaze_contact_t *contacts;      /**< voxels within `contact_radius` of these, at the last waypoint, are excluded */
    uint32_t contact_count;
    uint32_t reserved;
-   double contact_radius;               /**< metres; negative: the host's default */
-   double p_free, p_unknown;            /**< for the classified model; negative: the host's defaults */
+   double contact_radius;               /**< metres; negative: the world's (config collision.contact_radius) */
+   double p_free, p_unknown;            /**< for the classified model; negative: the world's (config collision) */
 } gaze_swept_volume_query_t;
 
 typedef struct gaze_host_world {
@@ -155,14 +162,16 @@ typedef struct gaze_host_world {
    gaze_status_t (*object_cloud)(const gaze_host_t *host, const gaze_world_ref_t *world,
                                  const gaze_cloud_sink_t *sink, gaze_message_t *message);
 
-   /** Fills `info` about the hand model. [thread-safe] */
-   gaze_status_t (*hand_info)(const gaze_host_t *host, gaze_hand_info_t *info,
-                              gaze_message_t *message);
+   /** Fills `info` about the world's hand model (the "hand" of its config); NOT_AVAILABLE when
+    *  the world has none. [thread-safe] */
+   gaze_status_t (*hand_info)(const gaze_host_t *host, const gaze_world_ref_t *world,
+                              gaze_hand_info_t *info, gaze_message_t *message);
 
-   /** Forward kinematics: pushes the collision primitives of the hand at `wrist` with `joints`
-    *  (`joint_count` must equal hand_info's) to `sink`. [thread-safe] */
-   gaze_status_t (*hand_primitives)(const gaze_host_t *host, const gaze_pose_t *wrist,
-                                    const double *joints, uint32_t joint_count,
+   /** Forward kinematics of the world's hand: pushes its collision primitives at `wrist` with
+    *  `joints` (`joint_count` must equal hand_info's, values within the joint limits) to `sink`.
+    *  [thread-safe] */
+   gaze_status_t (*hand_primitives)(const gaze_host_t *host, const gaze_world_ref_t *world,
+                                    const gaze_pose_t *wrist, const double *joints, uint32_t joint_count,
                                     const gaze_primitive_sink_t *sink, gaze_message_t *message);
 
    /** Λ_c of `query->trajectory` (swept by the hand's primitives, minus the contact neighbourhood):

@@ -49,6 +49,16 @@ inline void write_message(gaze_message_t *message, const char *text) noexcept {
    message->text[n] = '\0';
 }
 
+/// @brief Calls a host service with a message buffer and throws Error(status, "<what>: <message>")
+/// unless it returns GAZE_OK. `call` takes the gaze_message_t * to pass on.
+template <class Call>
+void call_host(const char *what, Call &&call) {
+   char text[1024] = {0};
+   gaze_message_t message = {text, sizeof text};
+   const gaze_status_t status = call(&message);
+   if (status != GAZE_OK) throw Error(status, std::string(what) + ": " + (text[0] ? text : "the host gave no message"));
+}
+
 /// @brief Runs `body` and turns whatever it throws into a status and a message.
 template <class Body>
 gaze_status_t guard(gaze_message_t *message, Body &&body) noexcept {

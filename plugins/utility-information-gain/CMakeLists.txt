@@ -1,0 +1,1 @@
+gaze_add_plugin(gaze_utility_information_gain SOURCES information_gain_utility.cpp)
