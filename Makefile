@@ -20,6 +20,7 @@ build: deps $(BUILD)/CMakeCache.txt
 
 run: build
 	$(PYTHON) scripts/demo.py
+	$(PYTHON) scripts/world_demo.py
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)

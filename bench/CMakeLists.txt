@@ -23,3 +23,7 @@ target_link_libraries(bench_visibility PRIVATE gaze_core)
 gaze_add_bench(bench_swept_volume bench_swept_volume.cpp)
 target_link_libraries(bench_swept_volume PRIVATE gaze_core)
 target_compile_definitions(bench_swept_volume PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")
+
+gaze_add_bench(bench_nbv_step bench_nbv_step.cpp)
+target_link_libraries(bench_nbv_step PRIVATE gaze_core)
+target_compile_definitions(bench_nbv_step PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")

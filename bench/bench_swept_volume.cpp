@@ -18,11 +18,11 @@
 // descheduled: the most stable comparison on a busy machine. The BENCH line is wall time, ours on
 // all threads. GAZE_BENCH_NO_BASELINE=1 skips the baseline (profiling; GAZE_BENCH_REPS sets ours' runs).
 #include "bench_timer.h"
+#include "reach_trajectory.h"
 
 #include "core/hand/hand_model.h"
 #include "core/hand/naive_swept_volume.h"
 #include "core/hand/swept_volume.h"
-#include "core/views/camera_frame.h"
 #include "core/views/camera_frame.h"
 
 #include <octomap/OcTree.h>
@@ -110,50 +110,6 @@ struct Scene {
    }
 };
 
-struct Trajectory {
-   std::vector<std::vector<double>> joints;
-   std::vector<gaze_waypoint_t> waypoints;
-   std::vector<gaze_contact_t> contacts;
-   gaze_trajectory_t trajectory{};
-};
-
-/// 50 waypoints: open hand 15 cm back along the approach → power grasp around the mug.
-Trajectory approach(const gaze::HandModel &hand) {
-   Trajectory t;
-   const size_t n = 50;
-   // Palm axes in the world: fingers (z) along +x, palm normal and thumb side (x) along +y, y up.
-   Eigen::Matrix3d r;
-   r.col(0) = Eigen::Vector3d(0, 1, 0);
-   r.col(1) = Eigen::Vector3d(0, 0, 1);
-   r.col(2) = Eigen::Vector3d(1, 0, 0);
-   const gaze_quat_t q = gaze::quaternion_from_rotation(r);
-   // The mug's axis sits 4.5 cm in front of the finger plane and 14 cm out along the fingers.
-   const Eigen::Vector3d grasp(-0.14, -0.045, 0.055), pre = grasp - Eigen::Vector3d(0.15, 0, 0);
-   std::vector<double> open(hand.joint_count(), 0.0), closed(hand.joint_count(), 0.0);
-   for (size_t f = 0; f < 5; ++f) {
-      open[3 * f + 1] = 0.1;  // a slight pre-shape
-      closed[3 * f + 1] = f == 0 ? 0.5 : 0.75;
-      closed[3 * f + 2] = f == 0 ? 0.4 : 0.55;
-   }
-   t.joints.resize(n);
-   for (size_t i = 0; i < n; ++i) {
-      const double s = static_cast<double>(i) / (n - 1);
-      t.joints[i].resize(hand.joint_count());
-      for (size_t j = 0; j < hand.joint_count(); ++j) t.joints[i][j] = (1 - s) * open[j] + s * closed[j];
-      gaze_waypoint_t w{};
-      w.wrist.position = gaze::to_vec3((1 - s) * pre + s * grasp);
-      w.wrist.orientation = q;
-      w.joints = t.joints[i].data();
-      w.joint_count = static_cast<uint32_t>(hand.joint_count());
-      t.waypoints.push_back(w);
-   }
-   t.trajectory.waypoints = t.waypoints.data();
-   t.trajectory.waypoint_count = static_cast<uint32_t>(n);
-   for (const gaze_primitive_t &p : hand.primitives(t.waypoints.back().wrist, t.joints.back()))
-      if (p.shape == GAZE_PRIMITIVE_SPHERE) t.contacts.push_back({0.2, p.pose.position, {1, 0, 0}, p.link, 0});
-   return t;
-}
-
 bool same_set(std::vector<gaze::VoxelKey> a, std::vector<gaze::VoxelKey> b) {
    const auto order = [](const gaze::VoxelKey &x, const gaze::VoxelKey &y) {
       return std::tie(x[2], x[1], x[0]) < std::tie(y[2], y[1], y[0]);
@@ -196,7 +152,7 @@ int main() {
    const auto t0 = std::chrono::steady_clock::now();
    const gaze::HandModel hand = gaze::HandModel::load(GAZE_BENCH_HAND_FILE);
    const Scene scene(res);
-   const Trajectory t = approach(hand);
+   const gaze::bench::Trajectory t = gaze::bench::approach(hand);
    gaze::SweptVolumeRequest request;
    request.contacts = t.contacts.data();
    request.contact_count = t.contacts.size();

@@ -230,7 +230,9 @@ void record_report(gaze_world_t *world, const gaze::IntegrationReport &r) {
                                          {"free_voxels", r.map.free_voxels},
                                          {"occupied_voxels", r.map.occupied_voxels},
                                          {"voxels_outside_volume", r.map.voxels_outside_volume}}},
-                                       {"segmentation", gaze::segmentation_report_to_json(r.segmentation)}}
+                                       {"segmentation", gaze::segmentation_report_to_json(r.segmentation)},
+                                       {"map_ms", r.map_ms},
+                                       {"perception_ms", r.perception_ms}}
                            .dump();
 }
 

@@ -58,6 +58,27 @@ bool before(const Candidate &a, const Candidate &b) {
    return a.p < b.p;  // equidistant points: lexicographic, so the choice never depends on input order
 }
 
+/// The candidate `before` puts first in each voxel, as indices ordered by voxel: one open-addressing
+/// pass over all candidates, then a sort of the (far fewer) winners. Order-free: `before` is total.
+std::vector<uint32_t> nearest_per_voxel(const std::vector<Candidate> &candidates) {
+   size_t capacity = 16;
+   while (capacity < 2 * candidates.size()) capacity *= 2;
+   const size_t mask = capacity - 1;
+   std::vector<uint32_t> slots(capacity, 0);  // candidate index + 1; 0: empty
+   const CloudVoxelHash hash;
+   for (uint32_t i = 0; i < candidates.size(); ++i) {
+      size_t h = hash(candidates[i].key) & mask;
+      while (slots[h] != 0 && !(candidates[slots[h] - 1].key == candidates[i].key)) h = (h + 1) & mask;
+      if (slots[h] == 0 || before(candidates[i], candidates[slots[h] - 1])) slots[h] = i + 1;
+   }
+   std::vector<uint32_t> winners;
+   for (const uint32_t slot : slots)
+      if (slot != 0) winners.push_back(slot - 1);
+   std::sort(winners.begin(), winners.end(),
+             [&](uint32_t a, uint32_t b) { return candidates[a].key < candidates[b].key; });
+   return winners;
+}
+
 gaze_vec3_t centroid_of(const std::vector<Point3f> &points, const std::vector<uint32_t> &members) {
    double sum[3] = {0.0, 0.0, 0.0};
    for (const uint32_t i : members)
@@ -232,11 +253,12 @@ SegmentationReport ObjectCloud::merge(const std::vector<float> &xyz, const gaze_
       const double dx = p[0] - (key.x + 0.5) * voxel, dy = p[1] - (key.y + 0.5) * voxel, dz = p[2] - (key.z + 0.5) * voxel;
       candidates.push_back({key, dx * dx + dy * dy + dz * dz, p});
    }
-   std::sort(candidates.begin(), candidates.end(), before);
+   const std::vector<uint32_t> winners = nearest_per_voxel(candidates);
    std::vector<Point3f> view;
    std::vector<CloudVoxel> keys;
-   for (size_t i = 0; i < candidates.size(); ++i) {
-      if (i > 0 && candidates[i].key == candidates[i - 1].key) continue;
+   view.reserve(winners.size());
+   keys.reserve(winners.size());
+   for (const uint32_t i : winners) {
       view.push_back(candidates[i].p);
       keys.push_back(candidates[i].key);
    }

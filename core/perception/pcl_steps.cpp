@@ -13,6 +13,9 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -197,26 +200,43 @@ SurfaceEstimate estimate_surface(const std::vector<Point3f> &points, const std::
    const pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>(true));
    tree->setInputCloud(cloud);
 
+   // Per point, in parallel, what pcl::NormalEstimation::computeFeature does serially: neighbours by k or
+   // radius, the covariance plane (computeMeanAndCovarianceMatrix + solvePlaneParameters), NaN when
+   // that fails; then the normal faces the sensor of the view the point came from. The same per-point
+   // arithmetic in the same order, so the results do not depend on the thread count.
    pcl::PointCloud<pcl::Normal> normals;
-   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-   estimation.setInputCloud(cloud);
-   estimation.setSearchMethod(tree);
-   if (surface.normal_neighbours > 0) estimation.setKSearch(static_cast<int>(surface.normal_neighbours));
-   else estimation.setRadiusSearch(surface.normal_radius);
-   estimation.compute(normals);
+   normals.resize(n);
+   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t> &range) {
+      pcl::Indices neighbours;
+      std::vector<float> distances;
+      EIGEN_ALIGN16 Eigen::Matrix3f covariance;
+      Eigen::Vector4f centroid;
+      for (size_t i = range.begin(); i != range.end(); ++i) {
+         pcl::Normal &m = normals[i];
+         const auto index = static_cast<pcl::index_t>(i);
+         const int found = surface.normal_neighbours > 0
+                               ? tree->nearestKSearch(index, static_cast<int>(surface.normal_neighbours), neighbours, distances)
+                               : tree->radiusSearch(index, surface.normal_radius, neighbours, distances);
+         if (found <= 0 || neighbours.size() < 3 || pcl::computeMeanAndCovarianceMatrix(*cloud, neighbours, covariance, centroid) == 0) {
+            m.normal_x = m.normal_y = m.normal_z = m.curvature = kNaN;
+            continue;
+         }
+         pcl::solvePlaneParameters(covariance, m.normal_x, m.normal_y, m.normal_z, m.curvature);
+         if (std::isfinite(m.normal_x) && std::isfinite(m.normal_y) && std::isfinite(m.normal_z))
+            pcl::flipNormalTowardsViewpoint((*cloud)[i], viewpoints[i][0], viewpoints[i][1], viewpoints[i][2], m.normal_x,
+                                            m.normal_y, m.normal_z);
+      }
+   });
 
    out.without_normal = 0;
    std::vector<uint32_t> with_normal;
    with_normal.reserve(n);
    for (size_t i = 0; i < n; ++i) {
-      pcl::Normal &m = normals[i];
+      const pcl::Normal &m = normals[i];
       if (!(std::isfinite(m.normal_x) && std::isfinite(m.normal_y) && std::isfinite(m.normal_z))) {
          ++out.without_normal;
          continue;
       }
-      // Each point faces the sensor of the view it came from, not one viewpoint for the whole cloud.
-      pcl::flipNormalTowardsViewpoint((*cloud)[i], viewpoints[i][0], viewpoints[i][1], viewpoints[i][2], m.normal_x,
-                                      m.normal_y, m.normal_z);
       out.normals[i] = {m.normal_x, m.normal_y, m.normal_z};
       out.surface_variation[i] = m.curvature;
       with_normal.push_back(static_cast<uint32_t>(i));
@@ -224,16 +244,21 @@ SurfaceEstimate estimate_surface(const std::vector<Point3f> &points, const std::
 
    out.without_curvature = n;
    if (surface.curvature_method == CurvatureMethod::quadric) {
-      pcl::Indices neighbours;
-      std::vector<float> distances;
-      for (const uint32_t i : with_normal) {
-         if (tree->radiusSearch(static_cast<pcl::index_t>(i), surface.curvature_radius, neighbours, distances) <= 0) continue;
-         PrincipalCurvature k;
-         if (!quadric_curvature(points, i, out.normals[i], neighbours.data(), neighbours.size(), surface.curvature_radius, k))
-            continue;
-         out.curvatures[i] = {k.k1, k.k2, k.direction[0], k.direction[1], k.direction[2]};
-         --out.without_curvature;
-      }
+      std::vector<uint8_t> has_curvature(with_normal.size(), 0);
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, with_normal.size(), 128), [&](const tbb::blocked_range<size_t> &range) {
+         pcl::Indices neighbours;
+         std::vector<float> distances;
+         for (size_t j = range.begin(); j != range.end(); ++j) {
+            const uint32_t i = with_normal[j];
+            if (tree->radiusSearch(static_cast<pcl::index_t>(i), surface.curvature_radius, neighbours, distances) <= 0) continue;
+            PrincipalCurvature k;
+            if (!quadric_curvature(points, i, out.normals[i], neighbours.data(), neighbours.size(), surface.curvature_radius, k))
+               continue;
+            out.curvatures[i] = {k.k1, k.k2, k.direction[0], k.direction[1], k.direction[2]};
+            has_curvature[j] = 1;
+         }
+      });
+      for (const uint8_t c : has_curvature) out.without_curvature -= c;
    } else if (with_normal.size() >= 3) {
       // PCL's estimator reads the normals of every neighbour: give it only points that have one.
       std::vector<Point3f> subset_points;

@@ -112,4 +112,13 @@ Region Region::voxels(const DenseGrid &grid, const std::vector<VoxelKey> &keys) 
    return region;
 }
 
+bool clip_box_to_grid(const DenseGrid &grid, std::array<double, 3> &lo, std::array<double, 3> &hi) noexcept {
+   for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(lo[a], grid.centre_of(grid.min_key()[a]));
+      hi[a] = std::min(hi[a], grid.centre_of(grid.min_key()[a] + grid.size()[a] - 1));
+      if (!(lo[a] <= hi[a])) return false;
+   }
+   return true;
+}
+
 } // namespace gaze

@@ -25,6 +25,10 @@ inline long octomap_key(double coordinate, double resolution) noexcept {
    return static_cast<long>(static_cast<int>(scaled)) + DenseGrid::kKeyOffset;
 }
 
+/// @brief Cuts the world box [lo, hi] to the centres of the grid's outermost voxels, in place;
+/// false when nothing of it is left (then lo and hi are meaningless).
+bool clip_box_to_grid(const DenseGrid &grid, std::array<double, 3> &lo, std::array<double, 3> &hi) noexcept;
+
 /// @brief A set of voxels of a DenseGrid, each with a member id in [0, size()) that increases with
 /// the voxel's flat grid index. Every member lies inside the grid.
 class Region {

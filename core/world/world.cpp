@@ -9,6 +9,7 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -35,18 +36,6 @@ const WorldConfig &checked(const WorldConfig &c) {
 
 gaze_vec3_t vec(const std::array<double, 3> &a) { return {a[0], a[1], a[2]}; }
 
-/// The box [lo, hi] cut to the dense mirror; false when nothing is left.
-bool clip_to_grid(const DenseGrid &grid, std::array<double, 3> &lo, std::array<double, 3> &hi) {
-   for (int a = 0; a < 3; ++a) {
-      const double grid_lo = grid.centre_of(grid.min_key()[a]);
-      const double grid_hi = grid.centre_of(grid.min_key()[a] + grid.size()[a] - 1);
-      lo[a] = std::max(lo[a], grid_lo);
-      hi[a] = std::min(hi[a], grid_hi);
-      if (!(lo[a] <= hi[a])) return false;
-   }
-   return true;
-}
-
 gaze_voxel_class_t abi_class(VisibilityClass c) {
    switch (c) {
    case VisibilityClass::kFree: return GAZE_VOXEL_FREE;
@@ -67,18 +56,44 @@ World::World(const WorldConfig &config)
 
 World::~World() = default;
 
-IntegrationReport World::integrate_depth(const gaze_depth_frame_t &frame) { return integrate(scan_from_depth_frame(frame)); }
+namespace {
 
-IntegrationReport World::integrate_cloud(const gaze_cloud_t &cloud) { return integrate(scan_from_cloud(cloud)); }
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+IntegrationReport World::integrate_depth(const gaze_depth_frame_t &frame) {
+   const auto start = std::chrono::steady_clock::now();
+   const Scan scan = scan_from_depth_frame(frame);
+   const double convert_ms = milliseconds_since(start);
+   IntegrationReport report = integrate(scan);
+   report.map_ms += convert_ms;
+   return report;
+}
+
+IntegrationReport World::integrate_cloud(const gaze_cloud_t &cloud) {
+   const auto start = std::chrono::steady_clock::now();
+   const Scan scan = scan_from_cloud(cloud);
+   const double convert_ms = milliseconds_since(start);
+   IntegrationReport report = integrate(scan);
+   report.map_ms += convert_ms;
+   return report;
+}
 
 IntegrationReport World::integrate(const Scan &scan) {
    IntegrationReport report;
    report.frame = frames_;
+   auto start = std::chrono::steady_clock::now();
    report.map = integrator_->integrate(scan);
+   report.map_ms = milliseconds_since(start);
+   start = std::chrono::steady_clock::now();
    std::vector<float> xyz;
    xyz.reserve(scan.points.size() * 3);
    for (const auto &p : scan.points) xyz.insert(xyz.end(), p.begin(), p.end());
    report.segmentation = cloud_.segment_and_merge(xyz, gaze_vec3_t{scan.origin[0], scan.origin[1], scan.origin[2]});
+   report.perception_ms = milliseconds_since(start);
    ++frames_;
    return report;
 }
@@ -134,7 +149,7 @@ void World::visible_set(const gaze_visibility_query_t &q, const gaze_voxel_sink_
             if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]) || lo[a] > hi[a])
                fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: box_min/box_max do not describe a box");
       }
-      if (clip_to_grid(grid_, lo, hi)) region = Region::box(grid_, lo, hi);
+      if (clip_box_to_grid(grid_, lo, hi)) region = Region::box(grid_, lo, hi);
    } else if (q.region == GAZE_REGION_VOXELS) {
       if (q.voxel_count > 0 && !q.voxel_centres)
          fail(GAZE_ERROR_INVALID_ARGUMENT, "visibility query: voxel_centres is NULL with a count");

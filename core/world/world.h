@@ -27,6 +27,8 @@ struct IntegrationReport {
    uint32_t frame = 0;                  ///< index of this view among those integrated (from 0)
    IntegrationStats map;                ///< rays, dropped points, voxels marked free and occupied
    SegmentationReport segmentation;     ///< table, cluster, points merged into Γ
+   double map_ms = 0.0;                 ///< wall time of the map update (frame → points, Λ and its mirror)
+   double perception_ms = 0.0;          ///< wall time of segmentation, merge, normals and curvatures
 };
 
 /// @brief Λ, its dense mirror and Γ, kept consistent. [single-writer]: integrate() is not called

@@ -36,11 +36,11 @@ class LibraryTest(unittest.TestCase):
     def test_abi_version_matches_package(self):
         major, minor, patch = gaze.abi_version()
         self.assertEqual((major, minor), gaze.ABI_VERSION)
-        self.assertEqual(gaze.ABI_VERSION, (0, 1))
+        self.assertEqual(gaze.ABI_VERSION, (0, 2))
         self.assertIsInstance(patch, int)
 
     def test_library_version_and_path(self):
-        self.assertRegex(gaze.library_version(), r"^0\.1\.\d+")
+        self.assertRegex(gaze.library_version(), r"^0\.2\.\d+")
         self.assertTrue(gaze.library_path())
 
     def test_every_function_of_the_table_is_declared(self):

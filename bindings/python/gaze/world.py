@@ -28,7 +28,7 @@ from . import _types as T
 from .context import _c_path, _uint, _views_array
 from .errors import InternalError, InvalidArgumentError, StateError
 from .geometry import Pose, View
-from .hand import (CollisionEstimate, HandInfo, SweptVoxel, contacts_array,
+from .hand import (CollisionEstimate, HandInfo, SweptVoxel, _doubles, contacts_array,
                    primitive_from_struct, trajectory_struct)
 
 __all__ = ["World", "WorldInfo", "VisibilitySummary", "CARMINE_1_09", "VOXEL_CLASS_NAMES"]
@@ -59,7 +59,7 @@ class WorldInfo:
 
     resolution: float
     workspace: tuple
-    object_box: tuple          # empty (min > max) while Γ is
+    object_box: tuple          # all zeros while Γ is empty (object_point_count == 0)
     object_point_count: int
     frames_integrated: int
     log_odds_hit: float
@@ -468,7 +468,7 @@ class World:
     def load(self, path):
         """Loads by extension after gaze's own validation: .ot / .bt replace Λ (same resolution
         as this world), .pcd / .ply replace Γ. Returns the load report (a dict). A malformed file
-        raises gaze.IOError naming the file and the byte or line, and changes nothing."""
+        raises gaze.IoError naming the file and the byte or line, and changes nothing."""
         self._lib.gaze_world_load(self._handle(), _c_path(path))
         return self.last_report
 
@@ -485,13 +485,13 @@ class World:
         actuated joints at `joints` (radians, within the limits)."""
         handle = self._handle()
         pose = _pose(wrist, "wrist")
-        values = (ctypes.c_double * max(1, len(joints)))(*[float(v) for v in joints])
+        values, joint_count = _doubles(joints, "joints")
         count = ctypes.c_uint32(0)
         capacity = 64
         while True:
             out = (T.gaze_primitive_t * capacity)()
             try:
-                self._lib.gaze_world_hand_primitives(handle, byref(pose), values, len(joints),
+                self._lib.gaze_world_hand_primitives(handle, byref(pose), values, joint_count,
                                                      out, capacity, byref(count))
                 break
             except InvalidArgumentError:

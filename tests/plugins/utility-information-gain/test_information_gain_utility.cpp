@@ -57,12 +57,8 @@ protected:
       const gaze_world_info_t info = world_->info();
       std::array<double, 3> lo{info.object_box_min.x, info.object_box_min.y, info.object_box_min.z};
       std::array<double, 3> hi{info.object_box_max.x, info.object_box_max.y, info.object_box_max.z};
-      const DenseGrid &grid = world_->grid();
-      for (int a = 0; a < 3; ++a) {
-         lo[a] = std::max(lo[a], grid.centre_of(grid.min_key()[a]));
-         hi[a] = std::min(hi[a], grid.centre_of(grid.min_key()[a] + grid.size()[a] - 1));
-      }
-      const Region region = Region::box(grid, lo, hi);
+      EXPECT_TRUE(clip_box_to_grid(world_->grid(), lo, hi));
+      const Region region = Region::box(world_->grid(), lo, hi);
       std::vector<gaze_pose_t> poses;
       for (const gaze_view_t &v : views_.views()) poses.push_back(v.pose);
       VisibilityRequest request;
