@@ -66,26 +66,17 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 IntegrationReport World::integrate_depth(const gaze_depth_frame_t &frame) {
    const auto start = std::chrono::steady_clock::now();
-   const Scan scan = scan_from_depth_frame(frame);
-   const double convert_ms = milliseconds_since(start);
-   IntegrationReport report = integrate(scan);
-   report.map_ms += convert_ms;
-   return report;
+   return integrate(scan_from_depth_frame(frame), start);
 }
 
 IntegrationReport World::integrate_cloud(const gaze_cloud_t &cloud) {
    const auto start = std::chrono::steady_clock::now();
-   const Scan scan = scan_from_cloud(cloud);
-   const double convert_ms = milliseconds_since(start);
-   IntegrationReport report = integrate(scan);
-   report.map_ms += convert_ms;
-   return report;
+   return integrate(scan_from_cloud(cloud), start);
 }
 
-IntegrationReport World::integrate(const Scan &scan) {
+IntegrationReport World::integrate(const Scan &scan, std::chrono::steady_clock::time_point start) {
    IntegrationReport report;
    report.frame = frames_;
-   auto start = std::chrono::steady_clock::now();
    report.map = integrator_->integrate(scan);
    report.map_ms = milliseconds_since(start);
    start = std::chrono::steady_clock::now();

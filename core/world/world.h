@@ -12,6 +12,7 @@
 
 #include <gaze/host/world.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -91,7 +92,8 @@ public:
    uint32_t frames_integrated() const noexcept { return frames_; }
 
 private:
-   IntegrationReport integrate(const Scan &scan);
+   /// `start`: when the frame's conversion to `scan` began (counted in map_ms).
+   IntegrationReport integrate(const Scan &scan, std::chrono::steady_clock::time_point start);
    const HandModel &require_hand(const char *what) const;
 
    WorldConfig config_;

@@ -6,43 +6,15 @@ import os
 import tempfile
 import unittest
 from array import array
-from pathlib import Path
 
 import gaze
+from scene_support import HEIGHT, RADIUS, SENSOR, plugin_dir, synthetic_scene
 from gaze import _types as T
 
-REPO = Path(__file__).resolve().parents[2]
-SENSOR = (0.4, 0.0, 0.35)
-RADIUS = 0.033
-HEIGHT = 0.12
 
 
-def plugin_dir():
-    for entry in os.environ.get("GAZE_PLUGIN_PATH", "").split(":"):
-        if entry and os.path.isdir(entry):
-            return entry
-    return str(REPO / "build" / "lib" / "gaze" / "plugins")
 
 
-def synthetic_scene(sensor=SENSOR):
-    """The front-facing half of a vertical cylinder (radius 3.3 cm, height 12 cm, on the origin)
-    and a z = 0 table grid around it, as (x, y, z) triples seen from `sensor`."""
-    points = []
-    facing = math.atan2(sensor[1], sensor[0])
-    steps = 40
-    for k in range(steps + 1):
-        theta = facing - math.pi / 2 + math.pi * k / steps
-        x, y = RADIUS * math.cos(theta), RADIUS * math.sin(theta)
-        for j in range(1, 61):
-            points.append((x, y, HEIGHT * j / 60))
-    spacing = 0.005
-    n = 40
-    for i in range(-n, n + 1):
-        for j in range(-n, n + 1):
-            x, y = i * spacing, j * spacing
-            if math.hypot(x, y) > RADIUS:
-                points.append((x, y, 0.0))
-    return points
 
 
 class WorldCreateTest(unittest.TestCase):

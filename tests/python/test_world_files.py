@@ -10,14 +10,10 @@ import math
 import os
 import tempfile
 import unittest
-from pathlib import Path
 
 import gaze
+from scene_support import RADIUS, SENSOR, plugin_dir, synthetic_scene
 
-REPO = Path(__file__).resolve().parents[2]
-SENSOR = (0.4, 0.0, 0.35)
-RADIUS = 0.033
-HEIGHT = 0.12
 RESOLUTION = 0.005
 CONFIG = {"resolution": RESOLUTION}
 # on the cylinder's sensor-facing wall, in the free space the rays crossed, and never seen (above
@@ -29,28 +25,8 @@ UNSEEN = [(-0.24, 0.24, 0.37), (-0.2, -0.2, 0.3), (0.1, 0.1, -0.015)]
 PROBES = WALL + FREE + UNSEEN
 
 
-def plugin_dir():
-    for entry in os.environ.get("GAZE_PLUGIN_PATH", "").split(os.pathsep):
-        if entry and os.path.isdir(entry):
-            return entry
-    return str(REPO / "build" / "lib" / "gaze" / "plugins")
 
 
-def synthetic_scene(sensor=SENSOR):
-    """The front half of a vertical cylinder (radius 3.3 cm, height 12 cm, on the origin) and a
-    z = 0 table grid around it, as (x, y, z) triples seen from `sensor` (as in test_world.py)."""
-    points = []
-    facing = math.atan2(sensor[1], sensor[0])
-    for k in range(41):
-        theta = facing - math.pi / 2 + math.pi * k / 40
-        x, y = RADIUS * math.cos(theta), RADIUS * math.sin(theta)
-        points.extend((x, y, HEIGHT * j / 60) for j in range(1, 61))
-    for i in range(-40, 41):
-        for j in range(-40, 41):
-            x, y = i * 0.005, j * 0.005
-            if math.hypot(x, y) > RADIUS:
-                points.append((x, y, 0.0))
-    return points
 
 
 class WorldFilesTest(unittest.TestCase):

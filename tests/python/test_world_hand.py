@@ -9,10 +9,8 @@ import math
 import unittest
 
 import gaze
+from scene_support import SENSOR, synthetic_scene
 
-SENSOR = (0.4, 0.0, 0.35)
-RADIUS = 0.033
-HEIGHT = 0.12
 RESOLUTION = 0.005  # coarser than the default 2.5 mm: 8x fewer swept voxels, same behaviour
 JOINTS = 15
 LINKS = 21
@@ -21,21 +19,6 @@ OPEN = [0.0] * JOINTS  # every joint at 0 is within the limits of dlr_hit2_like
 TOWARD_MINUS_X = (0.0, -math.sqrt(0.5), 0.0, math.sqrt(0.5))
 
 
-def synthetic_scene(sensor=SENSOR):
-    """The front half of a vertical cylinder (radius 3.3 cm, height 12 cm, on the origin) and a
-    z = 0 table grid around it, as (x, y, z) triples seen from `sensor` (as in test_world.py)."""
-    points = []
-    facing = math.atan2(sensor[1], sensor[0])
-    for k in range(41):
-        theta = facing - math.pi / 2 + math.pi * k / 40
-        x, y = RADIUS * math.cos(theta), RADIUS * math.sin(theta)
-        points.extend((x, y, HEIGHT * j / 60) for j in range(1, 61))
-    for i in range(-40, 41):
-        for j in range(-40, 41):
-            x, y = i * 0.005, j * 0.005
-            if math.hypot(x, y) > RADIUS:
-                points.append((x, y, 0.0))
-    return points
 
 
 def reach(x_start=0.28, x_end=0.22, z=0.06):

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import _types as T
+from ._convert import doubles, vec3
 from .errors import InvalidArgumentError, NotFoundError
 from .geometry import Pose
 
@@ -113,24 +114,6 @@ class CollisionEstimate:
     voxels: tuple = field(default=(), repr=False)
 
 
-def _doubles(values, what):
-    try:
-        flat = [float(v) for v in values]
-    except (TypeError, ValueError):
-        raise InvalidArgumentError("%s must be a sequence of numbers, got %r"
-                                   % (what, values)) from None
-    return (c_double * max(1, len(flat)))(*flat), len(flat)
-
-
-def _vec3(value, what):
-    try:
-        x, y, z = value
-        return T.gaze_vec3_t(float(x), float(y), float(z))
-    except (TypeError, ValueError):
-        raise InvalidArgumentError("%s must be three numbers (x, y, z), got %r"
-                                   % (what, value)) from None
-
-
 def trajectory_struct(waypoints, pose_of):
     """(gaze_trajectory_t, objects to keep alive during the call) of a waypoint sequence;
     `pose_of(value, what)` turns a pose-like value into a gaze_pose_t."""
@@ -152,7 +135,7 @@ def trajectory_struct(waypoints, pose_of):
                 raise InvalidArgumentError("%s must be a gaze.Waypoint or a (wrist pose, joints) "
                                            "pair, got %r" % (what, item)) from None
         array[i].wrist = pose_of(wrist, what + ".wrist")
-        values, count = _doubles(joints, what + ".joints")
+        values, count = doubles(joints, what + ".joints")
         keep.append(values)
         array[i].joints = ctypes.cast(values, ctypes.POINTER(c_double))
         array[i].joint_count = count
@@ -198,8 +181,8 @@ def contacts_array(contacts):
         except (TypeError, ValueError):
             raise InvalidArgumentError("%s.weight must be a number, got %r"
                                        % (what, weight)) from None
-        array[i].position = _vec3(position, what + ".position")
-        array[i].normal = _vec3(normal, what + ".normal")
+        array[i].position = vec3(position, what + ".position")
+        array[i].normal = vec3(normal, what + ".normal")
         array[i].link = link
     return array, len(items)
 

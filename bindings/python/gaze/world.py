@@ -28,7 +28,8 @@ from . import _types as T
 from .context import _c_path, _uint, _views_array
 from .errors import InternalError, InvalidArgumentError, StateError
 from .geometry import Pose, View
-from .hand import (CollisionEstimate, HandInfo, SweptVoxel, _doubles, contacts_array,
+from ._convert import doubles as _doubles, vec3 as _vec3
+from .hand import (CollisionEstimate, HandInfo, SweptVoxel, contacts_array,
                    primitive_from_struct, trajectory_struct)
 
 __all__ = ["World", "WorldInfo", "VisibilitySummary", "CARMINE_1_09", "VOXEL_CLASS_NAMES"]
@@ -100,15 +101,6 @@ class VisibilitySummary:
 
     def as_dict(self):
         return {name: getattr(self, name) for name in self.__dataclass_fields__}
-
-
-def _vec3(value, what):
-    try:
-        x, y, z = value
-        return T.gaze_vec3_t(float(x), float(y), float(z))
-    except (TypeError, ValueError):
-        raise InvalidArgumentError("%s must be three numbers (x, y, z), got %r"
-                                   % (what, value)) from None
 
 
 def _tuple3(v):

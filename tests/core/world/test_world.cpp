@@ -5,7 +5,7 @@
 #include "core/common/carmine.h"
 #include "core/test_support.h"
 #include "core/views/view_set.h"
-#include "core/perception/synthetic_scene.h"
+#include "core/world/world_test_support.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,23 +20,13 @@ WorldConfig small_world() {
    return c;
 }
 
-IntegrationReport integrate_view(World &world, const test::Scene &scene, const gaze_vec3_t &eye) {
-   const std::vector<float> xyz = test::render(scene, eye);
-   gaze_cloud_t cloud{};
-   cloud.count = xyz.size() / 3;
-   cloud.stride = 3 * sizeof(float);
-   cloud.positions = xyz.data();
-   cloud.sensor_origin = eye;
-   return world.integrate_cloud(cloud);
-}
-
 class WorldTwoViews : public ::testing::Test {
 protected:
    void SetUp() override {
       test::Scene scene;
       scene.ball = false;
-      first_ = integrate_view(world_, scene, test::eye_at(0, 45, 0.5));
-      integrate_view(world_, scene, test::eye_at(120, 45, 0.5));
+      first_ = test::integrate_view(world_, scene, test::eye_at(0, 45, 0.5));
+      test::integrate_view(world_, scene, test::eye_at(120, 45, 0.5));
    }
    World world_{small_world()};
    IntegrationReport first_;

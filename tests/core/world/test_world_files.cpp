@@ -3,7 +3,7 @@
 #include "core/world/world_files.h"
 
 #include "core/test_support.h"
-#include "core/perception/synthetic_scene.h"
+#include "core/world/world_test_support.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,16 +26,6 @@ WorldConfig coarse() {
    return c;
 }
 
-void integrate_view(World &world, const test::Scene &scene, const gaze_vec3_t &eye) {
-   const std::vector<float> xyz = test::render(scene, eye);
-   gaze_cloud_t cloud{};
-   cloud.count = xyz.size() / 3;
-   cloud.stride = 3 * sizeof(float);
-   cloud.positions = xyz.data();
-   cloud.sensor_origin = eye;
-   world.integrate_cloud(cloud);
-}
-
 std::string temp_path(const std::string &name) {
    return "/tmp/gaze_test_world_files_" + std::to_string(::getpid()) + "_" + name;
 }
@@ -46,8 +36,8 @@ protected:
       world_ = new World(coarse());
       test::Scene scene;
       scene.ball = false;
-      integrate_view(*world_, scene, test::eye_at(0, 45, 0.5));
-      integrate_view(*world_, scene, test::eye_at(120, 45, 0.5));
+      test::integrate_view(*world_, scene, test::eye_at(0, 45, 0.5));
+      test::integrate_view(*world_, scene, test::eye_at(120, 45, 0.5));
    }
    static void TearDownTestSuite() {
       delete world_;
@@ -126,7 +116,7 @@ TEST_F(SavedWorld, MalformedFilesAreRefusedNamingTheFileAndChangeNothing) {
    std::ofstream(cut.path, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
    World target(coarse());
    test::Scene scene;
-   integrate_view(target, scene, test::eye_at(60, 45, 0.5));
+   test::integrate_view(target, scene, test::eye_at(60, 45, 0.5));
    const size_t tree_size = target.tree().size(), gamma = target.object_cloud().size();
    EXPECT_TRUE(test::throws_error(GAZE_ERROR_IO, {cut.path.c_str(), "byte"}, [&] { load_world_file(target, cut.path); }));
 

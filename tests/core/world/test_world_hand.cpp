@@ -3,7 +3,7 @@
 #include "core/world/world.h"
 
 #include "core/test_support.h"
-#include "core/perception/synthetic_scene.h"
+#include "core/world/world_test_support.h"
 
 #include <cmath>
 #include <limits>
@@ -55,13 +55,7 @@ TEST(WorldHand, ReportsTheHandAndPosesItsPrimitives) {
 
 TEST(WorldHand, SweptVolumeMatchesTheHandModuleWithTheWorldsDefaults) {
    World world(with_hand());
-   const std::vector<float> xyz = test::render(test::Scene{}, test::eye_at(270, 40, 0.5));
-   gaze_cloud_t cloud{};
-   cloud.count = xyz.size() / 3;
-   cloud.stride = 3 * sizeof(float);
-   cloud.positions = xyz.data();
-   cloud.sensor_origin = test::eye_at(270, 40, 0.5);
-   world.integrate_cloud(cloud);
+   test::integrate_view(world, test::Scene{}, test::eye_at(270, 40, 0.5));
 
    const Reach reach(15);
    // A contact where the last primitive (a fingertip) ends up.

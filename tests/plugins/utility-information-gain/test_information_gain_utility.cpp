@@ -8,7 +8,7 @@
 #include "core/views/view_set.h"
 #include "core/visibility/naive_visible_set.h"
 #include "core/world/world.h"
-#include "core/perception/synthetic_scene.h"
+#include "core/world/world_test_support.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,15 +24,7 @@ protected:
       config.sensor.clamping_min = 0.35;  // reached after two misses: clamping then matters to Eq. 8
       world_ = new World(config);
       test::Scene scene;
-      for (const gaze_vec3_t &eye : {test::eye_at(0, 45, 0.5), test::eye_at(100, 30, 0.5)}) {
-         const std::vector<float> xyz = test::render(scene, eye);
-         gaze_cloud_t cloud{};
-         cloud.count = xyz.size() / 3;
-         cloud.stride = 3 * sizeof(float);
-         cloud.positions = xyz.data();
-         cloud.sensor_origin = eye;
-         world_->integrate_cloud(cloud);
-      }
+      for (const gaze_vec3_t &eye : {test::eye_at(0, 45, 0.5), test::eye_at(100, 30, 0.5)}) test::integrate_view(*world_, scene, eye);
    }
    static void TearDownTestSuite() {
       delete world_;
