@@ -48,8 +48,8 @@ std::unique_ptr<ComponentInstance> create_utility(HostedPlugin &plugin, const st
 /// pointing to the check that is.
 enum class OnError { fail, skip };
 
-/// Scores `set` through the host. A utility that needs the world model answers NOT_AVAILABLE: the
-/// validator has none, so that ends the check as skipped rather than failed.
+/// Scores `set` through the host, with the validation world. A utility that needs what the validator
+/// cannot offer (a grasp, a hand) answers NOT_AVAILABLE: that ends the check as skipped, not failed.
 std::vector<double> scores_of(const ComponentInstance &utility, const ViewSet &set, OnError on_error) {
    const gaze_utility_query_t query = make_query(set);
    std::vector<double> scores(query.view_count);

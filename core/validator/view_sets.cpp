@@ -2,6 +2,7 @@
 
 #include "core/common/carmine.h"
 #include "core/validator/check.h"
+#include "core/validator/validation_world.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,7 +163,7 @@ std::vector<ViewSet> hostile_view_sets() {
 
 gaze_utility_query_t make_query(const ViewSet &set) noexcept {
    gaze_utility_query_t query{};
-   query.world = nullptr;
+   query.world = world_ref(validation_world());
    query.views = set.null_views ? nullptr : set.views.data();
    query.view_count = static_cast<uint32_t>(set.views.size());
    query.visited_count = static_cast<uint32_t>(set.visited.size());

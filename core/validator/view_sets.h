@@ -48,7 +48,7 @@ std::vector<ViewSet> standard_view_sets();
 /// identical views, every view visited, extreme seeds, a 1×1 camera.
 std::vector<ViewSet> hostile_view_sets();
 
-/// @brief The query borrowing `set`'s arrays (no world, no grasp).
+/// @brief The query borrowing `set`'s arrays, with validation_world() as its world (no grasp).
 gaze_utility_query_t make_query(const ViewSet &set) noexcept;
 
 } // namespace gaze::validator

@@ -15,6 +15,9 @@ inline std::string fixture_dir() { return GAZE_FIXTURE_DIR; }
 /// @brief The real random utility plugin of plugins/utility-random.
 inline std::string random_plugin() { return GAZE_RANDOM_PLUGIN; }
 
+/// @brief The real information gain utility (it queries the host's world).
+inline std::string information_gain_plugin() { return GAZE_INFORMATION_GAIN_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

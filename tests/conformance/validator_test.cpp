@@ -81,6 +81,22 @@ void expect_clean(const std::string &plugin) {
 
 TEST(Validator, RealRandomUtilityPasses) { expect_clean(random_plugin()); }
 
+TEST(Validator, RealInformationGainUtilityIsScoredOnTheValidationWorld) {
+   expect_clean(information_gain_plugin());
+   // It queries the host's world: with the validator's world its scores are checked, not skipped.
+   const ValidatorRun run = validate({information_gain_plugin(), "--json"});
+   const nlohmann::json report = nlohmann::json::parse(run.output);
+   for (const char *check : {"utility-finite-scores", "utility-deterministic", "reentrant-threads"}) {
+      bool found = false;
+      for (const nlohmann::json &c : report.at("checks"))
+         if (c.at("name") == check) {
+            found = true;
+            EXPECT_EQ(c.at("status"), "passed") << check << ": " << c.dump();
+         }
+      EXPECT_TRUE(found) << check;
+   }
+}
+
 TEST(Validator, GoodCFixturePasses) { expect_clean(fixture("fixture_good")); }
 
 TEST(Validator, EachDuplicateIdFixturePassesOnItsOwn) {

@@ -1,0 +1,56 @@
+#include "core/validator/validation_world.h"
+
+#include <cmath>
+#include <vector>
+
+namespace gaze::validator {
+
+namespace {
+
+constexpr double kRadius = 0.04, kHeight = 0.12;
+
+/// The half of the can's side facing `eye` and the table grid around it, as world points.
+std::vector<float> can_on_table(const gaze_vec3_t &eye) {
+   std::vector<float> xyz;
+   const double facing = std::atan2(eye.y, eye.x);
+   for (int k = 0; k <= 40; ++k) {
+      const double a = facing - M_PI / 2 + M_PI * k / 40;
+      for (int j = 0; j <= 40; ++j)
+         xyz.insert(xyz.end(), {static_cast<float>(kRadius * std::cos(a)), static_cast<float>(kRadius * std::sin(a)),
+                                static_cast<float>(kHeight * j / 40)});
+   }
+   for (int i = -40; i <= 40; ++i)
+      for (int j = -40; j <= 40; ++j) {
+         const double x = 0.005 * i, y = 0.005 * j;
+         if (std::hypot(x, y) > kRadius) xyz.insert(xyz.end(), {static_cast<float>(x), static_cast<float>(y), 0.0f});
+      }
+   return xyz;
+}
+
+World *build() {
+   WorldConfig config;
+   config.resolution = 0.01;
+   config.workspace_min = {-0.25, -0.25, -0.02};
+   config.workspace_max = {0.25, 0.25, 0.35};
+   config.perception.voxel_size = 0.01;
+   auto *world = new World(config);
+   for (const gaze_vec3_t &eye : {gaze_vec3_t{0.45, 0.0, 0.25}, gaze_vec3_t{-0.2, 0.4, 0.3}}) {
+      const std::vector<float> xyz = can_on_table(eye);
+      gaze_cloud_t cloud{};
+      cloud.count = xyz.size() / 3;
+      cloud.stride = 3 * sizeof(float);
+      cloud.positions = xyz.data();
+      cloud.sensor_origin = eye;
+      world->integrate_cloud(cloud);
+   }
+   return world;
+}
+
+} // namespace
+
+const World &validation_world() {
+   static const World *const world = build();  // never destroyed: checks may run until exit
+   return *world;
+}
+
+} // namespace gaze::validator
