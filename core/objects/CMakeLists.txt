@@ -1,0 +1,12 @@
+# The objects: triangle meshes, convex pieces and mass properties of the paper's 14 objects
+# (procedural, seeded) and of meshes from OBJ/STL/PLY files (docs/objects.md).
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_sources(gaze_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh_geometry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh_builder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/object_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/paper_objects.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/object_from_mesh.cpp)
+# object_model.h and mesh_geometry.h use Eigen; mesh_file.cpp reads PLY through core/io.
+target_link_libraries(gaze_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,6 @@
+# core/objects: paper objects, mesh files, object_from_mesh. Fixtures are written at test time in temp dirs.
+target_sources(gaze_core_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_geometry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_objects.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_object_from_mesh.cpp)
