@@ -27,3 +27,9 @@ target_compile_definitions(bench_swept_volume PRIVATE GAZE_BENCH_HAND_FILE="${PR
 gaze_add_bench(bench_nbv_step bench_nbv_step.cpp)
 target_link_libraries(bench_nbv_step PRIVATE gaze_core)
 target_compile_definitions(bench_nbv_step PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")
+
+# One simulated depth frame (plugins/camera-sim) against single rays on one thread.
+find_package(TBB REQUIRED)
+gaze_add_bench(bench_camera bench_camera.cpp)
+target_link_libraries(bench_camera PRIVATE gaze_camera_sim_core TBB::tbb)
+target_include_directories(bench_camera PRIVATE ${PROJECT_SOURCE_DIR})
