@@ -1,3 +1,5 @@
 add_subdirectory(sdk)
 add_subdirectory(utility-random)
 add_subdirectory(utility-information-gain)
+add_subdirectory(camera-sim)
+add_subdirectory(robot-sim)
