@@ -4,6 +4,7 @@ add_executable(gaze-validate
   check.cpp
   check_registry.cpp
   checks_loading.cpp
+  checks_camera.cpp
   checks_component.cpp
   checks_kinds.cpp
   checks_utility.cpp

@@ -45,8 +45,8 @@ const std::vector<Check> &all_checks() {
       {"grasp-synthesizer-plan", "A grasp synthesizer's plan on a sample cloud pushes well-formed grasps (not "
                                  "checked yet: needs the world model).",
        &check_grasp_synthesizer_plan},
-      {"camera-capture", "A camera's capture pushes one well-formed frame per call, the same for the same pose and "
-                         "seed (not checked yet: needs the world model).",
+      {"camera-capture", "A camera's capture pushes one well-formed frame per call (intrinsics and pose as asked), "
+                         "the same for the same pose and seed.",
        &check_camera_capture},
       {"robot-execute", "A robot's is_reachable and execute_grasp fill their outputs consistently (not checked yet: "
                         "needs the simulator).",

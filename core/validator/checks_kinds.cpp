@@ -1,6 +1,6 @@
-// Placeholders for the behaviour checks of grasp synthesizers, cameras and robots: they need a world
-// model or a simulator in the validator, which later versions add. Their interface tables are
-// already checked by `interface-tables`.
+// The behaviour checks of grasp synthesizers and robots, which this gaze-validate cannot run yet:
+// they need an object cloud for planning and a simulator to execute in (cameras: checks_camera.cpp).
+// Their interface tables are already checked by `interface-tables`.
 #include "core/validator/checks.h"
 
 #include "core/plugin/plugin_file.h"
@@ -23,10 +23,6 @@ std::string not_yet(const std::string &path, gaze_component_kind_t kind, const c
 
 std::string check_grasp_synthesizer_plan(const std::string &path) {
    return not_yet(path, GAZE_KIND_GRASP_SYNTHESIZER, "a world model with an object cloud");
-}
-
-std::string check_camera_capture(const std::string &path) {
-   return not_yet(path, GAZE_KIND_CAMERA, "a world model to render");
 }
 
 std::string check_robot_execute(const std::string &path) {

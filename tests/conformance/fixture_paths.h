@@ -18,6 +18,9 @@ inline std::string random_plugin() { return GAZE_RANDOM_PLUGIN; }
 /// @brief The real information gain utility (it queries the host's world).
 inline std::string information_gain_plugin() { return GAZE_INFORMATION_GAIN_PLUGIN; }
 
+/// @brief The real simulated depth camera.
+inline std::string camera_plugin() { return GAZE_CAMERA_SIM_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

@@ -97,6 +97,14 @@ TEST(Validator, RealInformationGainUtilityIsScoredOnTheValidationWorld) {
    }
 }
 
+TEST(Validator, RealSimulatedCameraPassesItsCaptureCheck) {
+   expect_clean(camera_plugin());
+   const ValidatorRun run = validate({camera_plugin(), "--json", "--check", "camera-capture"});
+   const nlohmann::json report = nlohmann::json::parse(run.output);
+   ASSERT_EQ(report.at("checks").size(), 1u) << run.output;
+   EXPECT_EQ(report.at("checks")[0].at("status"), "passed") << run.output;
+}
+
 TEST(Validator, GoodCFixturePasses) { expect_clean(fixture("fixture_good")); }
 
 TEST(Validator, EachDuplicateIdFixturePassesOnItsOwn) {
