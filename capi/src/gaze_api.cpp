@@ -3,6 +3,7 @@
 
 #include "capi/src/api_error.h"
 #include "core/common/carmine.h"
+#include "core/plugin/camera_call.h"
 #include "core/plugin/plugin_host.h"
 #include "core/plugin/search_path.h"
 #include "core/plugin/utility_call.h"
@@ -36,6 +37,7 @@ struct gaze_world {
 struct gaze_instance {
    gaze_context *context;
    std::unique_ptr<gaze::ComponentInstance> component;
+   gaze::CapturedFrame last_frame;  ///< a camera's last capture, lent out by gaze_camera_capture
 };
 
 namespace {
@@ -329,6 +331,38 @@ GAZE_API gaze_status_t gaze_world_swept_volume(const gaze_world_t *world, const 
       require(query, "query");
       require(estimate, "estimate");
       *estimate = world->world->swept_volume(*query, sink).estimate();
+   });
+}
+
+GAZE_API gaze_status_t gaze_camera_intrinsics(gaze_instance_t *instance, gaze_intrinsics_t *intrinsics) {
+   return guarded([&] {
+      checked(instance);
+      require(intrinsics, "intrinsics");
+      *intrinsics = gaze::camera_intrinsics(*instance->component);
+   });
+}
+
+GAZE_API gaze_status_t gaze_camera_capture(gaze_instance_t *instance, const gaze_pose_t *camera_pose, uint64_t seed,
+                                           gaze_depth_frame_t *frame, gaze_cloud_t *cloud) {
+   return guarded([&] {
+      checked(instance);
+      require(camera_pose, "camera_pose");
+      if (frame) *frame = gaze_depth_frame_t{};
+      if (cloud) *cloud = gaze_cloud_t{};
+      instance->last_frame = gaze::capture_frame(*instance->component, *camera_pose, seed);
+      const gaze::CapturedFrame &f = instance->last_frame;
+      if (!f.is_cloud && frame) {
+         frame->intrinsics = f.intrinsics;
+         frame->camera_pose = f.camera_pose;
+         frame->depth = f.depth.data();
+         frame->row_stride = static_cast<uint64_t>(f.intrinsics.width) * sizeof(float);
+      }
+      if (f.is_cloud && cloud) {
+         cloud->count = f.positions.size() / 3;
+         cloud->stride = 3 * sizeof(float);
+         cloud->positions = f.positions.data();
+         cloud->sensor_origin = f.sensor_origin;
+      }
    });
 }
 

@@ -8,13 +8,12 @@ add_library(gaze_camera_sim_core STATIC
   pose_math.cpp
   shapes.cpp
   scene.cpp
-  obj_reader.cpp
   scene_config.cpp
   depth_renderer.cpp
   noise_model.cpp
   sim_camera.cpp)
 target_include_directories(gaze_camera_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gaze_camera_sim_core PUBLIC gaze_abi nlohmann_json::nlohmann_json PRIVATE embree TBB::tbb)
+target_link_libraries(gaze_camera_sim_core PUBLIC gaze_abi gaze_core_geometry nlohmann_json::nlohmann_json PRIVATE embree TBB::tbb)
 set_target_properties(gaze_camera_sim_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 gaze_add_plugin(gaze_camera_sim SOURCES camera_sim_plugin.cpp LIBRARIES gaze_camera_sim_core)

@@ -1,6 +1,8 @@
 #include "plugins/camera-sim/scene_config.h"
 
-#include "plugins/camera-sim/obj_reader.h"
+#include "core/common/error.h"
+#include "core/objects/mesh_file.h"
+#include "core/objects/paper_objects.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,18 +91,36 @@ TableSpec parse_table(const json &value, const std::string &path) {
 
 // ---- Mesh sources: each reads the keys of its row from an entry of "meshes". ----
 
-TriangleMesh mesh_from_obj(const json &entry, const std::string &path) {
-   const std::string where = path + ".obj";
-   if (!entry["obj"].is_string() || entry["obj"].get<std::string>().empty())
-      refuse(where, "expected the path of an OBJ file, got " + entry["obj"].dump());
+void mesh_from_file(const json &entry, const std::string &path, SceneMesh &out) {
+   const std::string where = path + ".mesh";
+   if (!entry["mesh"].is_string() || entry["mesh"].get<std::string>().empty())
+      refuse(where, "expected the path of an OBJ, STL or PLY file, got " + entry["mesh"].dump());
    try {
-      return read_obj(entry["obj"].get<std::string>());
-   } catch (const std::runtime_error &e) {
+      out.mesh = load_mesh(entry["mesh"].get<std::string>()).mesh;  // validated, degenerate triangles dropped
+   } catch (const Error &e) {
       refuse(where, e.what());
    }
 }
 
-TriangleMesh mesh_from_arrays(const json &entry, const std::string &path) {
+/// One of the paper's objects (core/objects) resting on the table; "seed" picks a variation (0: paper14).
+void mesh_from_object(const json &entry, const std::string &path, SceneMesh &out) {
+   const std::string where = path + ".object";
+   if (!entry["object"].is_string()) refuse(where, "expected a paper object id such as \"mug1\", got " + entry["object"].dump());
+   uint64_t seed = 0;
+   if (entry.contains("seed")) {
+      if (!entry["seed"].is_number_unsigned()) refuse(path + ".seed", "expected an integer >= 0, got " + entry["seed"].dump());
+      seed = entry["seed"].get<uint64_t>();
+   }
+   try {
+      ObjectModel model = make_paper_object(entry["object"].get<std::string>(), seed);
+      out.mesh = std::move(model.mesh);
+      out.transparent = model.transparent;
+   } catch (const Error &e) {
+      refuse(where, e.what());
+   }
+}
+
+void mesh_from_arrays(const json &entry, const std::string &path, SceneMesh &out) {
    const std::string vpath = path + ".vertices", tpath = path + ".triangles";
    if (!entry.contains("triangles")) refuse(tpath, "missing: \"vertices\" needs \"triangles\" (three vertex indices per triangle)");
    const json &v = entry["vertices"], &t = entry["triangles"];
@@ -126,20 +146,22 @@ TriangleMesh mesh_from_arrays(const json &entry, const std::string &path) {
          refuse(at, "index " + std::to_string(index) + " is out of range (" + std::to_string(vertex_count) + " vertices)");
       mesh.triangles.push_back(static_cast<uint32_t>(index));
    }
-   return mesh;
+   out.mesh = std::move(mesh);
 }
 
 struct MeshSource {
    const char *key;           ///< the key that selects this source
    const char *const *keys;   ///< every key it reads, `key` first; NULL-terminated
-   TriangleMesh (*load)(const json &entry, const std::string &path);
+   void (*load)(const json &entry, const std::string &path, SceneMesh &out);  ///< sets the mesh (and material)
 };
 
-const char *const kObjKeys[] = {"obj", nullptr};
+const char *const kFileKeys[] = {"mesh", nullptr};
+const char *const kObjectKeys[] = {"object", "seed", nullptr};
 const char *const kArrayKeys[] = {"vertices", "triangles", nullptr};
 
 const MeshSource kMeshSources[] = {
-   {"obj", kObjKeys, &mesh_from_obj},
+   {"mesh", kFileKeys, &mesh_from_file},
+   {"object", kObjectKeys, &mesh_from_object},
    {"vertices", kArrayKeys, &mesh_from_arrays},
 };
 
@@ -195,8 +217,8 @@ SceneMesh parse_scene_mesh(const json &entry, const std::string &path) {
       mesh.name = entry["name"].get<std::string>();
    }
    if (entry.contains("pose")) mesh.pose = parse_pose(entry["pose"], path + ".pose");
+   source->load(entry, path, mesh);
    if (entry.contains("transparent")) mesh.transparent = boolean(entry["transparent"], path + ".transparent");
-   mesh.mesh = source->load(entry, path);
    return mesh;
 }
 

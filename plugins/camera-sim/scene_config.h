@@ -4,12 +4,14 @@
 ///
 /// @code{.json}
 ///   {"table": {"enabled": true, "size": [1.0, 0.8], "thickness": 0.05, "center": [0, 0]},
-///    "meshes": [{"obj": "mug.obj", "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 1]}},
+///    "meshes": [{"object": "mug1", "seed": 0, "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 1]}},
+///               {"mesh": "part.stl"},
 ///               {"vertices": [0,0,0, 0.1,0,0, 0,0.1,0], "triangles": [0, 1, 2], "transparent": true}]}
 /// @endcode
 /// Every key is optional except one mesh source per entry. A mesh source is one row of a small
-/// table in scene_config.cpp (today "obj" and "vertices" + "triangles"); a new source, such as an
-/// object of a library by id, is one function and one row there.
+/// table in scene_config.cpp: "object" (a paper object of core/objects, resting on z = 0, with its
+/// material), "mesh" (an OBJ, STL or PLY file, validated by core/objects/mesh_file.h) and
+/// "vertices" + "triangles".
 
 #include "plugins/camera-sim/scene.h"
 
@@ -38,7 +40,7 @@ SceneMesh parse_scene_mesh(const nlohmann::json &entry, const std::string &path)
 /// identity); refuses non-finite numbers and |q| further than 1e-3 from 1, then normalises q.
 gaze_pose_t parse_pose(const nlohmann::json &pose, const std::string &path);
 
-/// @brief The keys that select a mesh source in an entry of "meshes" ("obj", "vertices", …).
+/// @brief The keys that select a mesh source in an entry of "meshes" ("mesh", "object", "vertices").
 std::vector<std::string> mesh_source_keys();
 
 } // namespace gaze::camera_sim

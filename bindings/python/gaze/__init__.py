@@ -18,6 +18,7 @@ from .errors import (
     IoError, LibraryError, NotAvailableError, NotFoundError, OutOfMemoryError, PluginFaultError,
     PluginLoadError, StateError)
 from .geometry import Pose, View, hemisphere_views, look_at
+from .camera import Camera, CloudFrame, DepthFrame
 from .hand import (DEFAULT_HAND, CollisionEstimate, Contact, HandInfo, Primitive, SweptVoxel,
                    Waypoint, data_path)
 from .world import VisibilitySummary, World, WorldInfo
@@ -55,7 +56,7 @@ def load_library():
 __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
-    "World", "WorldInfo", "VisibilitySummary",
+    "World", "WorldInfo", "VisibilitySummary", "Camera", "DepthFrame", "CloudFrame",
     "HandInfo", "Primitive", "Waypoint", "Contact", "CollisionEstimate", "SweptVoxel",
     "data_path", "DEFAULT_HAND",
     "Pose", "View", "look_at", "hemisphere_views", "Grasp", "Intrinsics",

@@ -104,6 +104,13 @@ FUNCTIONS = [
      [T.gaze_world_p, POINTER(T.gaze_swept_volume_query_t), POINTER(T.gaze_voxel_sink_t),
       POINTER(T.gaze_collision_estimate_t)],
      T.gaze_status_t, _check_status),
+    # cameras
+    ("gaze_camera_intrinsics", [T.gaze_instance_p, POINTER(T.gaze_intrinsics_t)],
+     T.gaze_status_t, _check_status),
+    ("gaze_camera_capture",
+     [T.gaze_instance_p, POINTER(T.gaze_pose_t), c_uint64, POINTER(T.gaze_depth_frame_t),
+      POINTER(T.gaze_cloud_t)],
+     T.gaze_status_t, _check_status),
     # utilities
     ("gaze_utility_evaluate",
      [T.gaze_instance_p, POINTER(T.gaze_utility_request_t), POINTER(c_double), c_uint32],

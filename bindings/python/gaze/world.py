@@ -378,6 +378,17 @@ class World:
         del floats
         return self.last_report
 
+    def integrate_frame(self, frame):
+        """Integrates what a gaze.Camera captured (a DepthFrame or a CloudFrame); returns
+        last_report."""
+        if hasattr(frame, "depth"):
+            return self.integrate_depth(frame.depth, frame.width, frame.height,
+                                        intrinsics=frame.intrinsics, camera_pose=frame.camera_pose)
+        if hasattr(frame, "points"):
+            return self.integrate_cloud(frame.points, frame.sensor_origin)
+        raise InvalidArgumentError("frame must be a gaze.DepthFrame or a gaze.CloudFrame, got %r"
+                                   % (frame,))
+
     # -- queries -------------------------------------------------------------------------------
     def visible_sets(self, views, ray_width=320, ray_height=240, region="object_box",
                      method="ray_cast", clamped=True, intrinsics=None,

@@ -198,6 +198,21 @@ GAZE_API gaze_status_t gaze_world_hand_primitives(const gaze_world_t *world, con
 GAZE_API gaze_status_t gaze_world_swept_volume(const gaze_world_t *world, const gaze_swept_volume_query_t *query,
                                                const gaze_voxel_sink_t *sink, gaze_collision_estimate_t *estimate);
 
+/* ---- cameras ---------------------------------------------------------------------------------- */
+
+/** The intrinsics of a camera instance (GAZE_ERROR_INVALID_ARGUMENT for another kind). */
+GAZE_API gaze_status_t gaze_camera_intrinsics(gaze_instance_t *instance, gaze_intrinsics_t *intrinsics);
+
+/** Captures one frame with the optical frame at `camera_pose` (world) and noise from `seed` (the same
+ *  pose and seed give the same frame). The camera answers with a depth frame or a cloud: the one it
+ *  gave is filled in (`*frame` with depth != NULL, or `*cloud` with its sensor origin), the other is
+ *  zeroed; either pointer may be NULL to ignore that kind. Buffers are owned by the instance, valid
+ *  until its next capture or destroy, and can go straight to gaze_world_integrate_depth/_cloud. The
+ *  host checks the answer (exactly one frame, valid intrinsics, no negative depth) and reports a
+ *  camera that breaks it as GAZE_ERROR_PLUGIN_FAULT. */
+GAZE_API gaze_status_t gaze_camera_capture(gaze_instance_t *instance, const gaze_pose_t *camera_pose, uint64_t seed,
+                                           gaze_depth_frame_t *frame, gaze_cloud_t *cloud);
+
 /* ---- utilities -------------------------------------------------------------------------------- */
 
 /** What to score. Borrowed for the duration of the call. */

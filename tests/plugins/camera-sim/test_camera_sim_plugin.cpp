@@ -197,7 +197,7 @@ TEST_F(CameraSimPlugin, BadConfigsAreRefusedNamingTheKey) {
        {"scene.meshes[0].pose.orientation", "unit quaternion"}},
       {R"({"scene": {"meshes": [{"vertices": [0,0,0, 1,0,0, 0,1,0], "triangles": [0,1,2, 2,1,7]}]}})",
        {"scene.meshes[0].triangles[5]", "out of range"}},
-      {R"({"scene": {"meshes": [{"obj": "/nonexistent/gaze/glass2.obj"}]}})", {"scene.meshes[0].obj", "cannot open"}},
+      {R"({"scene": {"meshes": [{"mesh": "/nonexistent/gaze/glass2.obj"}]}})", {"scene.meshes[0].mesh", "no such file"}},
       {R"({"scene": {"table": {"size": [1.0, 0]}}})", {"scene.table.size[1]"}},
    };
    for (const Case &c : cases) {
@@ -223,7 +223,7 @@ TEST_F(CameraSimPlugin, LoadsObjFilesAndSeesThemOnTheTable) {
       for (size_t i = 0; i < cube.triangles.size(); i += 3)
          obj << "f " << cube.triangles[i] + 1 << " " << cube.triangles[i + 1] + 1 << " " << cube.triangles[i + 2] + 1 << "\n";
    }
-   nlohmann::json config = {{"profile", "ideal"}, {"scene", {{"meshes", {{{"obj", path.string()}}}}}}};
+   nlohmann::json config = {{"profile", "ideal"}, {"scene", {{"meshes", {{{"mesh", path.string()}}}}}}};
    const auto instance = create(config.dump());
    CopyingSink sink;
    const gaze_pose_t down = {{0, 0, 0.6}, {1, 0, 0, 0}};

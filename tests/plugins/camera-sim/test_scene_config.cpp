@@ -1,5 +1,5 @@
-// The `scene` config: what parses, and every refusal naming its key path; OBJ files; the table.
-#include "plugins/camera-sim/obj_reader.h"
+// The `scene` config: what parses, and every refusal naming its key path; mesh files and the paper's
+// objects as mesh sources; the table.
 #include "plugins/camera-sim/scene_config.h"
 #include "plugins/camera-sim/sim_camera.h"
 #include "tests/plugins/camera-sim/camera_sim_test_support.h"
@@ -68,7 +68,7 @@ TEST(CameraSimScene, ParsesTablesMeshesPosesAndDefaults) {
    EXPECT_EQ(s.meshes[1].pose.orientation.w, 1.0);
    EXPECT_EQ(s.meshes[1].mesh.triangles, (std::vector<uint32_t>{2, 1, 0}));
    EXPECT_FALSE(parse_scene(json::parse(R"({"table": {"enabled": false}})")).table.enabled);
-   EXPECT_EQ(mesh_source_keys(), (std::vector<std::string>{"obj", "vertices"}));
+   EXPECT_EQ(mesh_source_keys(), (std::vector<std::string>{"mesh", "object", "vertices"}));
 }
 
 TEST(CameraSimScene, RefusalsNameTheKeyPath) {
@@ -82,7 +82,7 @@ TEST(CameraSimScene, RefusalsNameTheKeyPath) {
    EXPECT_TRUE(refused(R"({"meshes": [{}]})", "scene.meshes[0]", "no mesh"));
    const std::string tri = R"("vertices": [0,0,0, 1,0,0, 0,1,0], "triangles": [0, 1, 2])";
    EXPECT_TRUE(refused(R"({"meshes": [{)" + tri + R"(, "colour": "red"}]})", "scene.meshes[0].colour", "unknown key"));
-   EXPECT_TRUE(refused(R"({"meshes": [{)" + tri + R"(, "obj": "a.obj"}]})", "scene.meshes[0]", "one mesh source"));
+   EXPECT_TRUE(refused(R"({"meshes": [{)" + tri + R"(, "mesh": "a.obj"}]})", "scene.meshes[0]", "one mesh source"));
    EXPECT_TRUE(refused(R"({"meshes": [{"vertices": [0,0,0, 1,0,0, 0,1]}]})", "scene.meshes[0].triangles", "missing"));
    EXPECT_TRUE(refused(R"({"meshes": [{"vertices": [0,0,0, 1,0,0, 0,1], "triangles": [0,1,2]}]})",
                        "scene.meshes[0].vertices", "multiple of 3"));
@@ -112,36 +112,33 @@ TEST(CameraSimScene, RefusalsNameTheKeyPath) {
    EXPECT_TRUE(refused(R"({"meshes": [{)" + tri + R"(, "pose": {"rotation": [0, 0, 0, 1]}}]})",
                        "scene.meshes[0].pose.rotation", "unknown key"));
    EXPECT_TRUE(refused(R"({"meshes": [{)" + tri + R"(, "transparent": "yes"}]})", "scene.meshes[0].transparent", "true or false"));
-   EXPECT_TRUE(refused(R"({"meshes": [{"obj": "/nonexistent/gaze/mug.obj"}]})", "scene.meshes[0].obj", "cannot open"));
-   EXPECT_TRUE(refused(R"({"meshes": [{"obj": 3}]})", "scene.meshes[0].obj", "path"));
+   EXPECT_TRUE(refused(R"({"meshes": [{"mesh": "/nonexistent/gaze/mug.obj"}]})", "scene.meshes[0].mesh", "no such file"));
+   EXPECT_TRUE(refused(R"({"meshes": [{"mesh": 3}]})", "scene.meshes[0].mesh", "path"));
+   EXPECT_TRUE(refused(R"({"meshes": [{"object": "teapot"}]})", "scene.meshes[0].object", "mug1"));  // lists the ids
+   EXPECT_TRUE(refused(R"({"meshes": [{"object": 7}]})", "scene.meshes[0].object", "paper object id"));
+   EXPECT_TRUE(refused(R"({"meshes": [{"object": "mug1", "seed": -1}]})", "scene.meshes[0].seed", "integer"));
+   EXPECT_TRUE(refused(R"({"meshes": [{"object": "mug1", "obj": "x"}]})", "scene.meshes[0].obj", "unknown key"));
 }
 
-TEST(CameraSimScene, ObjFilesGiveTheirVerticesAndTriangulatedFaces) {
-   std::istringstream in("# a unit square and a triangle\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\n"
-                         "f 1/1/1 2/2/1 3/3/1 4/4/1\nv 0 0 1\nf -1 1//1 2\n");
-   const TriangleMesh m = parse_obj(in, "square.obj");
-   EXPECT_EQ(m.vertex_count(), 5u);
-   EXPECT_EQ(m.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 4, 0, 1}));
-   std::istringstream bad("v 0 0 0\nv 1 0 0\nf 1 2 3\n");
-   try {
-      parse_obj(bad, "bad.obj");
-      ADD_FAILURE() << "accepted";
-   } catch (const std::runtime_error &e) {
-      EXPECT_NE(std::string(e.what()).find("bad.obj:3: face index 3 is out of range"), std::string::npos) << e.what();
-   }
-   std::istringstream none("v 0 0 0\n");
-   EXPECT_THROW(parse_obj(none, "none.obj"), std::runtime_error);
-   std::istringstream nan("v 0 nan 0\n");
-   EXPECT_THROW(parse_obj(nan, "nan.obj"), std::runtime_error);
-
+TEST(CameraSimScene, MeshFilesAndPaperObjectsAreMeshSources) {
    const std::string path = temp_file("gaze_camera_sim_quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
-   const SceneDescription s = parse_scene(json{{"meshes", json::array({{{"obj", path}}})}});
+   const SceneDescription s = parse_scene(json{{"meshes", json::array({{{"mesh", path}}})}});
    ASSERT_EQ(s.meshes.size(), 1u);
    EXPECT_EQ(s.meshes[0].mesh.triangle_count(), 2u);
    const std::string broken = temp_file("gaze_camera_sim_broken.obj", "v 0 0 0\nf 1 2 3\n");
-   EXPECT_TRUE(refused(json{{"meshes", json::array({{{"obj", broken}}})}}.dump(), "scene.meshes[0].obj", ":2: face index 2"));
+   EXPECT_TRUE(refused(json{{"meshes", json::array({{{"mesh", broken}}})}}.dump(), "scene.meshes[0].mesh", "line 2"));
    std::filesystem::remove(path);
    std::filesystem::remove(broken);
+
+   // The paper's objects (core/objects), their material with them; "transparent" still overrides it.
+   const SceneDescription objects = parse_scene(json::parse(
+       R"({"meshes": [{"object": "mug1"}, {"object": "glass2", "seed": 3}, {"object": "glass2", "transparent": false}]})"));
+   ASSERT_EQ(objects.meshes.size(), 3u);
+   EXPECT_GT(objects.meshes[0].mesh.triangle_count(), 100u);
+   EXPECT_FALSE(objects.meshes[0].transparent);
+   EXPECT_TRUE(objects.meshes[1].transparent);
+   EXPECT_FALSE(objects.meshes[2].transparent);
+   EXPECT_NE(objects.meshes[1].mesh.vertices, objects.meshes[2].mesh.vertices);  // seed 3 is a variation
 }
 
 TEST(CameraSimScene, TheTableTopIsThePlaneZZeroWithItsConfiguredExtent) {

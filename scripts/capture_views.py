@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""Captures the paper's 34 candidate views of one object with the simulated camera, integrates them
+into a world model, and saves what a person needs to check them: a picture of one depth frame and the
+object cloud.
+
+    python3 scripts/capture_views.py --object mug1              # out/views/mug1/
+    python3 scripts/capture_views.py --object glass2 --profile ideal --views 8
+
+Writes depth_<view>.png (8-bit grey, near = bright, invalid = black) of the first view, object.ply
+(the merged cloud Γ with normals: MeshLab, CloudCompare), map.bt (octovis) and views.json (per view:
+pose, valid pixels, what integration did), each file whole or not at all.
+"""
+
+import argparse
+import json
+import os
+import struct
+import sys
+import zlib
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+try:
+    import gaze
+except ModuleNotFoundError:  # a source checkout without PYTHONPATH
+    sys.path.insert(0, str(HERE.parent / "bindings" / "python"))
+    import gaze
+
+PAPER14 = ("bowl_small", "bucket", "chopsticks", "coke", "cup1", "dustpan", "glass2", "guttering",
+           "jug", "mrmuscle", "mug1", "rennie", "stand2", "toothpaste")
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--object", default="mug1", choices=PAPER14, help="paper object (default: %(default)s)")
+    p.add_argument("--object-seed", type=int, default=0, help="variation of the object (0: paper14)")
+    p.add_argument("--profile", default="nguyen2012", choices=("nguyen2012", "ideal"))
+    p.add_argument("--seed", type=int, default=0, help="noise seed of the first view (view i: seed + i)")
+    p.add_argument("--views", type=int, default=34, help="how many of the 34 views (default: all)")
+    p.add_argument("--resolution", type=float, default=0.0025, help="voxel edge of the map, metres")
+    p.add_argument("--output", metavar="DIR", help="default: out/views/<object>")
+    p.add_argument("--plugins", metavar="PATH", action="append", help="plugin file or directory")
+    args = p.parse_args(argv)
+    if not 1 <= args.views <= 34:
+        p.error("--views must lie in 1..34")
+    return args
+
+
+def atomic_write(path, data):
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def png_grey(width, height, rows):
+    """An 8-bit greyscale PNG of `rows` (height rows of width bytes), with the standard library only."""
+    def chunk(kind, body):
+        return (struct.pack(">I", len(body)) + kind + body
+                + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
+    raw = b"".join(b"\x00" + bytes(row) for row in rows)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
+def depth_picture(frame):
+    valid = [z for z in frame.depth if z > 0.0]
+    if not valid:
+        return png_grey(frame.width, frame.height, [[0] * frame.width] * frame.height)
+    near, far = min(valid), max(valid)
+    span = max(far - near, 1e-6)
+    rows = []
+    for v in range(frame.height):
+        row = frame.depth[v * frame.width:(v + 1) * frame.width]
+        rows.append([0 if not z > 0.0 else int(round(255 - 215 * (z - near) / span)) for z in row])
+    return png_grey(frame.width, frame.height, rows)
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    out = Path(args.output or os.path.join("out", "views", args.object))
+    out.mkdir(parents=True, exist_ok=True)
+    scene = {"meshes": [{"object": args.object, "seed": args.object_seed}]}
+    views = gaze.hemisphere_views(centre=(0.0, 0.0, 0.05))[:args.views]
+    record = {"object": args.object, "object_seed": args.object_seed, "profile": args.profile,
+              "seed": args.seed, "views": []}
+    with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx, \
+            gaze.World({"resolution": args.resolution}) as world:
+        camera = ctx.create("gaze.camera.sim", {"profile": args.profile, "scene": scene})
+        record["camera_config"] = camera.config
+        for i, view in enumerate(views):
+            frame = camera.capture(view.pose, seed=args.seed + i)
+            if i == 0:
+                atomic_write(out / ("depth_%02d.png" % view.index), depth_picture(frame))
+            report = world.integrate_frame(frame)
+            valid = frame.valid_pixels()
+            print("view %2d: %6d valid pixels; %s" % (view.index, valid, report["segmentation"]["summary"]))
+            record["views"].append({"view": view.index, "seed": args.seed + i,
+                                    "position": list(view.position),
+                                    "orientation": list(view.pose.orientation),
+                                    "valid_pixels": valid, "integration": report})
+        world.save(str(out / "object.ply"))
+        world.save(str(out / "map.bt"))
+        record["object_points"] = world.info().object_point_count
+    atomic_write(out / "views.json", (json.dumps(record, indent=2, sort_keys=True) + "\n").encode())
+    print("wrote %s: depth_%02d.png, object.ply (%d points), map.bt, views.json"
+          % (out, views[0].index, record["object_points"]))
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except gaze.GazeError as e:
+        print("capture_views.py: error: %s: %s" % (e.code_name, " ".join(str(e.message).split())),
+              file=sys.stderr)
+        sys.exit(1)
+    except gaze.LibraryError as e:
+        print("capture_views.py: error: %s" % " ".join(str(e).split()), file=sys.stderr)
+        sys.exit(1)
