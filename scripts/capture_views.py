@@ -14,12 +14,12 @@ pose, valid pixels, what integration did), each file whole or not at all.
 import argparse
 import json
 import os
-import struct
 import sys
-import zlib
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import pictures  # noqa: E402  (beside this script)
 try:
     import gaze
 except ModuleNotFoundError:  # a source checkout without PYTHONPATH
@@ -55,27 +55,9 @@ def atomic_write(path, data):
     os.replace(tmp, path)
 
 
-def png_grey(width, height, rows):
-    """An 8-bit greyscale PNG of `rows` (height rows of width bytes), with the standard library only."""
-    def chunk(kind, body):
-        return (struct.pack(">I", len(body)) + kind + body
-                + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF))
-    raw = b"".join(b"\x00" + bytes(row) for row in rows)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
-
-
 def depth_picture(frame):
-    valid = [z for z in frame.depth if z > 0.0]
-    if not valid:
-        return png_grey(frame.width, frame.height, [[0] * frame.width] * frame.height)
-    near, far = min(valid), max(valid)
-    span = max(far - near, 1e-6)
-    rows = []
-    for v in range(frame.height):
-        row = frame.depth[v * frame.width:(v + 1) * frame.width]
-        rows.append([0 if not z > 0.0 else int(round(255 - 215 * (z - near) / span)) for z in row])
-    return png_grey(frame.width, frame.height, rows)
+    return pictures.png_grey(frame.width, frame.height,
+                             pictures.depth_rows(frame.depth, frame.width, frame.height))
 
 
 def main(argv=None):

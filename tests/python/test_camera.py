@@ -1,5 +1,6 @@
 """gaze.Camera over libgaze.so with the real gaze.camera.sim plugin: frames of a paper object, seeds,
-integration into a World, argument checks; and scripts/capture_views.py end to end."""
+integration into a World, argument checks; and scripts/capture_views.py and objects_picture.py end to
+end."""
 
 import json
 import math
@@ -90,6 +91,20 @@ class CaptureViewsScriptTest(unittest.TestCase):
             with gaze.World({"resolution": 0.005}) as world:
                 self.assertEqual(world.load(str(Path(tmp, "object.ply")))["file_points"],
                                  record["object_points"])
+
+    def test_picture_of_all_fourteen_objects(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            result = subprocess.run(
+                [sys.executable, str(REPO / "scripts" / "objects_picture.py"), "--output", tmp],
+                capture_output=True, text=True, timeout=600, env=dict(os.environ))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            png = Path(tmp, "paper14.png").read_bytes()
+            self.assertEqual(png[:8], b"\x89PNG\r\n\x1a\n")
+            width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+            self.assertEqual((width, height), (5 * 214, 3 * 161))
+            order = json.loads(Path(tmp, "paper14.json").read_text())["order"]
+            self.assertEqual(len(order), 14)
+            self.assertIn("mug1", order)
 
 
 if __name__ == "__main__":
