@@ -6,6 +6,7 @@
 #include "core/plugin/plugin_call.h"
 
 #include <cmath>
+#include <exception>
 #include <string>
 
 namespace gaze {
@@ -19,8 +20,20 @@ struct Collected {
    CapturedFrame frame;
 };
 
-gaze_status_t take_depth(const gaze_frame_sink_t *sink, const gaze_depth_frame_t *f) {
-   auto *c = static_cast<Collected *>(sink->context);
+/// Sink functions are called from the plugin's C frames: nothing may escape them.
+template <class Body>
+gaze_status_t contained(Collected *c, Body &&body) noexcept {
+   try {
+      return body();
+   } catch (const std::exception &e) {
+      c->problem = std::string("the host could not take the frame: ") + e.what();
+   } catch (...) {
+      c->problem = "the host could not take the frame";
+   }
+   return GAZE_ERROR_OUT_OF_MEMORY;
+}
+
+gaze_status_t copy_depth(Collected *c, const gaze_depth_frame_t *f) {
    if (++c->pushes > 1 || !f) return GAZE_OK;
    const gaze_intrinsics_t &k = f->intrinsics;
    try {
@@ -48,8 +61,7 @@ gaze_status_t take_depth(const gaze_frame_sink_t *sink, const gaze_depth_frame_t
    return GAZE_OK;
 }
 
-gaze_status_t take_cloud(const gaze_frame_sink_t *sink, const gaze_cloud_t *cloud) {
-   auto *c = static_cast<Collected *>(sink->context);
+gaze_status_t copy_cloud(Collected *c, const gaze_cloud_t *cloud) {
    if (++c->pushes > 1 || !cloud) return GAZE_OK;
    if (cloud->count > 0 && !cloud->positions) {
       c->problem = "the cloud has positions NULL with a count";
@@ -65,6 +77,16 @@ gaze_status_t take_cloud(const gaze_frame_sink_t *sink, const gaze_cloud_t *clou
    for (uint64_t i = 0; i < cloud->count; ++i)
       for (int a = 0; a < 3; ++a) out.positions.push_back(cloud->positions[i * stride + a]);
    return GAZE_OK;
+}
+
+gaze_status_t take_depth(const gaze_frame_sink_t *sink, const gaze_depth_frame_t *f) {
+   auto *c = static_cast<Collected *>(sink->context);
+   return contained(c, [&] { return copy_depth(c, f); });
+}
+
+gaze_status_t take_cloud(const gaze_frame_sink_t *sink, const gaze_cloud_t *cloud) {
+   auto *c = static_cast<Collected *>(sink->context);
+   return contained(c, [&] { return copy_cloud(c, cloud); });
 }
 
 const gaze_camera_t &table_of(const ComponentInstance &camera) {
@@ -103,6 +125,7 @@ CapturedFrame capture_frame(const ComponentInstance &camera, const gaze_pose_t &
          return table.capture(&camera.component(), &camera_pose, seed, &sink, message.get());
       });
    }
+   if (!collected.problem.empty() && status != GAZE_OK) fail(GAZE_ERROR_OUT_OF_MEMORY, camera.id() + ": capture: " + collected.problem);
    if (status != GAZE_OK) fail(known_error(status), camera.id() + ": capture failed: " + message.text_or(status_name(status)));
    if (collected.pushes != 1)
       fail(GAZE_ERROR_PLUGIN_FAULT, camera.id() + ": capture pushed " + std::to_string(collected.pushes) +
