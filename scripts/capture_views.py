@@ -20,11 +20,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
-try:
-    import gaze
-except ModuleNotFoundError:  # a source checkout without PYTHONPATH
-    sys.path.insert(0, str(HERE.parent / "bindings" / "python"))
-    import gaze
+from cli import gaze, run  # noqa: E402  (beside this script)
 
 PAPER14 = ("bowl_small", "bucket", "chopsticks", "coke", "cup1", "dustpan", "glass2", "guttering",
            "jug", "mrmuscle", "mug1", "rennie", "stand2", "toothpaste")
@@ -93,12 +89,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except gaze.GazeError as e:
-        print("capture_views.py: error: %s: %s" % (e.code_name, " ".join(str(e.message).split())),
-              file=sys.stderr)
-        sys.exit(1)
-    except gaze.LibraryError as e:
-        print("capture_views.py: error: %s" % " ".join(str(e).split()), file=sys.stderr)
-        sys.exit(1)
+    run(main, "capture_views.py")

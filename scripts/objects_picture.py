@@ -17,11 +17,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
 from capture_views import PAPER14, atomic_write  # noqa: E402
-try:
-    import gaze
-except ModuleNotFoundError:  # a source checkout without PYTHONPATH
-    sys.path.insert(0, str(HERE.parent / "bindings" / "python"))
-    import gaze
+from cli import gaze, run  # noqa: E402  (beside this script)
 
 TILE_W, TILE_H, COLUMNS = 213, 160, 5
 
@@ -71,9 +67,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except gaze.GazeError as e:
-        print("objects_picture.py: error: %s: %s" % (e.code_name, " ".join(str(e.message).split())),
-              file=sys.stderr)
-        sys.exit(1)
+    run(main, "objects_picture.py")

@@ -20,11 +20,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-try:
-    import gaze
-except ModuleNotFoundError:  # a source checkout without PYTHONPATH
-    sys.path.insert(0, str(HERE.parent / "bindings" / "python"))
-    import gaze
+from cli import gaze, run  # noqa: E402  (beside this script)
 import tabletop  # noqa: E402  (beside this script)
 
 CENTRE = (0.0, 0.0, 0.05)  # the mug's middle: where the candidate views look
@@ -150,12 +146,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except gaze.GazeError as e:
-        print("world_demo.py: error: %s: %s" % (e.code_name, " ".join(str(e.message).split())),
-              file=sys.stderr)
-        sys.exit(1)
-    except gaze.LibraryError as e:
-        print("world_demo.py: error: %s" % " ".join(str(e).split()), file=sys.stderr)
-        sys.exit(1)
+    run(main, "world_demo.py")
