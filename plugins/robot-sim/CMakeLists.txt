@@ -1,6 +1,6 @@
 # The simulated robot's model code (MuJoCo 2.2, Debian's libmujoco-dev). The hand's MJCF comes from
-# the same gaze.hand/1 file the core plans with; the robot plugin (the lift test) builds on this.
+# the same gaze.hand/1 file the core plans with; the lift test (lift_scene, lift_test) builds on this.
 find_package(mujoco 2.2 CONFIG REQUIRED)
-add_library(gaze_robot_sim_model STATIC hand_mjcf.cpp)
-target_link_libraries(gaze_robot_sim_model PUBLIC gaze_core)
+add_library(gaze_robot_sim_model STATIC hand_mjcf.cpp lift_scene.cpp lift_test.cpp)
+target_link_libraries(gaze_robot_sim_model PUBLIC gaze_core mujoco::mujoco)
 set_target_properties(gaze_robot_sim_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,4 +1,5 @@
 find_package(mujoco 2.2 CONFIG REQUIRED)
 target_sources(gaze_core_tests PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_hand_mjcf.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_hand_mjcf.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_lift_test.cpp)
 target_link_libraries(gaze_core_tests PRIVATE gaze_robot_sim_model mujoco::mujoco)

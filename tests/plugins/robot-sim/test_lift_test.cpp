@@ -1,0 +1,166 @@
+// The lift test in MuJoCo 2.2.2 (docs/robot-sim.md): the scene of each of a few paper objects loads
+// and rests on the table without warnings; MuJoCo errors become failed outcomes; a power grasp around
+// the coke can lifts it, the same grasp 10 cm aside closes on air, and a palm driven through the mug
+// is reported with contacts before closure; reruns give identical outcomes.
+#include "plugins/robot-sim/lift_test.h"
+#include "tests/plugins/robot-sim/side_grasp.h"
+
+#include "core/objects/paper_objects.h"
+#include "core/test_support.h"
+
+#include <mujoco/mujoco.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace gaze::sim {
+namespace {
+
+gaze_pose_t pose_of(const Eigen::Vector3d &p, const Eigen::Matrix3d &r) {
+   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+   t.translation() = p;
+   t.linear() = r;
+   return to_pose(t);
+}
+
+const gaze_pose_t kOnTable{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+
+/// The hand far above the table, fingers down.
+gaze_pose_t hand_away() {
+   Eigen::Matrix3d r;
+   r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+   return pose_of({0.3, 0.3, 0.5}, r);
+}
+
+class LiftTestScene : public ::testing::TestWithParam<std::string> {
+protected:
+   HandModel hand_ = HandModel::load(GAZE_TEST_HAND_FILE);
+};
+
+TEST_P(LiftTestScene, LoadsAndTheObjectRestsForOneSecondWithoutWarnings) {
+   const ObjectModel object = make_paper_object(GetParam());
+   std::string error;
+   MujocoModel sim = load_mjcf(lift_scene_mjcf(hand_, object, kOnTable, hand_away()), error);
+   ASSERT_TRUE(sim.model) << error;
+   mjModel *m = sim.model.get();
+   mjData *d = sim.data.get();
+   EXPECT_EQ(m->nu, static_cast<int>(hand_.joint_count()));
+   EXPECT_DOUBLE_EQ(m->opt.timestep, 0.002);
+   EXPECT_EQ(m->opt.integrator, mjINT_IMPLICIT);
+   EXPECT_EQ(m->opt.cone, mjCONE_ELLIPTIC);
+   const int body = mj_name2id(m, mjOBJ_BODY, "object");
+   ASSERT_GE(body, 0);
+   EXPECT_NEAR(m->body_mass[body], object.mass, 1e-9);
+   mj_forward(m, d);
+   const Eigen::Vector3d start(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+   ASSERT_TRUE(guarded_steps(m, d, 500, error)) << error;
+   EXPECT_EQ(warnings_of(d), "");
+   const Eigen::Vector3d end(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+   EXPECT_LT((end - start).norm(), 1e-3) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(LiftTest, LiftTestScene, ::testing::Values("coke", "mug1", "rennie"));
+
+TEST(LiftTestErrors, ABrokenModelIsAMessageNotAnExit) {
+   std::string error;
+   MujocoModel sim = load_mjcf("<mujoco><worldbody><geom type=\"nonsense\"/></worldbody></mujoco>", error);
+   EXPECT_FALSE(sim.model);
+   EXPECT_FALSE(error.empty());
+}
+
+TEST(LiftTestErrors, ARunTimeErrorBecomesAFailedStep) {
+   std::string error;
+   MujocoModel sim = load_mjcf("<mujoco><worldbody><body><freejoint/><geom size=\"0.1\"/></body></worldbody></mujoco>", error);
+   ASSERT_TRUE(sim.model) << error;
+   sim.data->qpos[0] = std::nan("");
+   EXPECT_FALSE(guarded_steps(sim.model.get(), sim.data.get(), 10, error));
+   EXPECT_NE(error.find("MuJoCo"), std::string::npos) << error;
+}
+
+class LiftTestSanity : public ::testing::Test {
+protected:
+   HandModel hand_ = HandModel::load(GAZE_TEST_HAND_FILE);
+};
+
+TEST_F(LiftTestSanity, APowerGraspAroundTheCokeCanLiftsItCleanly) {
+   const ObjectModel coke = make_paper_object("coke");
+   SideGrasp g;
+   make_side_grasp(hand_, SideGraspParams{}, g);
+   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   EXPECT_EQ(o.result, GAZE_GRASP_LIFTED) << o.reason;
+   EXPECT_TRUE(o.lifted);
+   EXPECT_TRUE(o.clean);
+   EXPECT_GT(o.lifted_height, 0.8 * 0.15);
+   EXPECT_LT(o.slip_translation, 0.01);
+   EXPECT_EQ(o.contacts_before_closure, 0u);
+   EXPECT_LT(o.displacement_before_closure, 1e-3);
+   EXPECT_NEAR(o.simulated_seconds, 6.1, 1e-6);
+   const gaze_grasp_outcome_t c = to_c_outcome(o);
+   EXPECT_EQ(c.result, GAZE_GRASP_LIFTED);
+   EXPECT_EQ(c.clean, 1);
+   EXPECT_STREQ(c.reason, "lifted");
+}
+
+TEST_F(LiftTestSanity, TheSameGraspTenCentimetresAsideClosesOnAirAndFails) {
+   const ObjectModel coke = make_paper_object("coke");
+   SideGraspParams p;
+   p.object_axis = Eigen::Vector3d(0.0, 0.10, 0.0);  // the hand aims 10 cm beside the can
+   SideGrasp g;
+   make_side_grasp(hand_, p, g);
+   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   EXPECT_EQ(o.result, GAZE_GRASP_DROPPED) << o.reason;
+   EXPECT_FALSE(o.lifted);
+   EXPECT_FALSE(o.clean);
+   EXPECT_LT(o.lifted_height, 0.01);
+   EXPECT_FALSE(o.reason.empty());
+}
+
+TEST_F(LiftTestSanity, APalmDrivenThroughTheMugIsReportedWithContactsBeforeClosure) {
+   const ObjectModel mug = make_paper_object("mug1");
+   SideGraspParams p;
+   p.cx = 0.0;
+   p.cz = 0.03;  // the mug's axis at the palm body: the approach runs the palm into the mug
+   SideGrasp g;
+   make_side_grasp(hand_, p, g);
+   const LiftOutcome o = run_lift_test(hand_, mug, kOnTable, g.grasp);
+   EXPECT_GT(o.contacts_before_closure, 0u) << o.reason;
+   EXPECT_GT(o.displacement_before_closure, 0.003);
+   EXPECT_FALSE(o.clean);
+}
+
+TEST_F(LiftTestSanity, RerunsGiveIdenticalOutcomes) {
+   const ObjectModel coke = make_paper_object("coke");
+   SideGrasp g;
+   make_side_grasp(hand_, SideGraspParams{}, g);
+   const LiftOutcome a = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   const LiftOutcome b = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   EXPECT_EQ(a.result, b.result);
+   EXPECT_EQ(a.lifted_height, b.lifted_height);
+   EXPECT_EQ(a.slip_translation, b.slip_translation);
+   EXPECT_EQ(a.slip_rotation, b.slip_rotation);
+   EXPECT_EQ(a.displacement_before_closure, b.displacement_before_closure);
+   EXPECT_EQ(a.contacts_before_closure, b.contacts_before_closure);
+}
+
+TEST_F(LiftTestSanity, BadTrajectoriesAreFailedOutcomes) {
+   const ObjectModel coke = make_paper_object("coke");
+   gaze_grasp_t empty{};
+   LiftOutcome o = run_lift_test(hand_, coke, kOnTable, empty);
+   EXPECT_EQ(o.result, GAZE_GRASP_ERROR);
+   EXPECT_FALSE(o.reason.empty());
+   SideGrasp g;
+   make_side_grasp(hand_, SideGraspParams{}, g);
+   g.waypoints[1].joint_count = 3;
+   o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   EXPECT_EQ(o.result, GAZE_GRASP_ERROR);
+   EXPECT_NE(o.reason.find("joints"), std::string::npos) << o.reason;
+}
+
+} // namespace
+} // namespace gaze::sim
