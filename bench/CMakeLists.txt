@@ -33,3 +33,9 @@ find_package(TBB REQUIRED)
 gaze_add_bench(bench_camera bench_camera.cpp)
 target_link_libraries(bench_camera PRIVATE gaze_camera_sim_core TBB::tbb)
 target_include_directories(bench_camera PRIVATE ${PROJECT_SOURCE_DIR})
+
+# One lift test in MuJoCo (plugins/robot-sim) at timestep 0.002 s against the same test at 0.001 s.
+gaze_add_bench(bench_lift_test bench_lift_test.cpp)
+target_link_libraries(bench_lift_test PRIVATE gaze_robot_sim_model gaze_core_geometry)
+target_include_directories(bench_lift_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_lift_test PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")

@@ -15,7 +15,6 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 

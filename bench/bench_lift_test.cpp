@@ -1,0 +1,29 @@
+// One lift test (plugins/robot-sim, docs/robot-sim.md): the side power grasp around the coke can,
+// the full protocol (6.1 s simulated) at the default timestep 0.002 s. The baseline is the same test at
+// timestep 0.001 s (the finer step the settings were checked against), not another implementation.
+#include "bench_timer.h"
+
+#include "core/objects/paper_objects.h"
+#include "plugins/robot-sim/lift_test.h"
+#include "tests/plugins/robot-sim/side_grasp.h"
+
+#include <cstdio>
+
+int main() {
+   using namespace gaze;
+   const HandModel hand = HandModel::load(GAZE_BENCH_HAND_FILE);
+   const ObjectModel coke = make_paper_object("coke");
+   sim::SideGrasp g;
+   sim::make_side_grasp(hand, sim::SideGraspParams{}, g);
+   const gaze_pose_t on_table{{0, 0, 0}, {0, 0, 0, 1}};
+   sim::LiftTestOptions ours, fine;
+   fine.scene.timestep = 0.001;
+   int lifted = 0;
+   const double ours_ms = bench::median_ms(3, 1, [&] { lifted += sim::run_lift_test(hand, coke, on_table, g.grasp, ours).lifted; });
+   const double baseline_ms =
+       bench::median_ms(3, 1, [&] { lifted += sim::run_lift_test(hand, coke, on_table, g.grasp, fine).lifted; });
+   std::printf("lift test, coke power grasp: %d of 6 runs lifted; timestep 0.002 s %.0f ms, 0.001 s %.0f ms\n", lifted,
+               ours_ms, baseline_ms);
+   bench::print_bench("lift_test", ours_ms, baseline_ms);
+   return lifted == 6 ? 0 : 1;
+}
