@@ -1,4 +1,4 @@
-// The lift test in MuJoCo 2.2.2 (docs/robot-sim.md): the scene of each of a few paper objects loads
+// The lift test in MuJoCo 2.2.2 (docs/robot-sim.md): the scene of each of the 14 paper objects (mesh pieces included) loads
 // and rests on the table without warnings; MuJoCo errors become failed outcomes; a power grasp around
 // the coke can lifts it, the same grasp 10 cm aside closes on air, and a palm driven through the mug
 // is reported with contacts before closure; reruns give identical outcomes.
@@ -64,7 +64,7 @@ TEST_P(LiftTestScene, LoadsAndTheObjectRestsForOneSecondWithoutWarnings) {
    EXPECT_LT((end - start).norm(), 1e-3) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(LiftTest, LiftTestScene, ::testing::Values("coke", "mug1", "rennie"));
+INSTANTIATE_TEST_SUITE_P(LiftTest, LiftTestScene, ::testing::ValuesIn(paper_object_ids()));
 
 TEST(LiftTestErrors, ABrokenModelIsAMessageNotAnExit) {
    std::string error;
