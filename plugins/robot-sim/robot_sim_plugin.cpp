@@ -6,7 +6,10 @@
 
 #include <gaze/sdk/plugin.hpp>
 
+#include <dlfcn.h>
+
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -17,8 +20,9 @@ using gaze::sdk::Error;
 const char *const kFeatures[] = {GAZE_FEATURE_DETERMINISTIC, nullptr};
 
 const gaze_param_descriptor_t kParams[] = {
-   {"hand", GAZE_PARAM_STRING, "\"" GAZE_ROBOT_SIM_HAND_FILE "\"", 0.0, 0.0, nullptr,
-    "the gaze.hand/1 file of the hand (default: the DLR-HIT II-like hand of the source tree)"},
+   {"hand", GAZE_PARAM_STRING, "\"\"", 0.0, 0.0, nullptr,
+    "the gaze.hand/1 file of the hand; empty: the shipped DLR-HIT II-like hand (share/gaze/hands beside an "
+    "installed plugin, else the source tree's data/hands)"},
    {"object", GAZE_PARAM_STRING, "\"coke\"", 0.0, 0.0, nullptr, "the paper object to grasp (paper_object_ids())"},
    {"object_pose", GAZE_PARAM_JSON, "{\"position\": [0, 0, 0], \"orientation\": [0, 0, 0, 1]}", 0.0, 0.0, nullptr,
     "the object frame in the world; its frame on the table top (z = 0) puts it at rest"},
@@ -66,9 +70,23 @@ gaze_pose_t pose_of(const Config &config) {
    return pose;
 }
 
+/// The shipped hand: P/share/gaze/hands/ when this plugin is installed as P/lib/gaze/plugins/x.so,
+/// else the file of the source tree it was built from.
+std::string shipped_hand() {
+   Dl_info info{};
+   if (dladdr(reinterpret_cast<const void *>(&shipped_hand), &info) != 0 && info.dli_fname) {
+      const std::filesystem::path installed =
+          std::filesystem::path(info.dli_fname).parent_path() / ".." / ".." / ".." / "share" / "gaze" / "hands" /
+          "dlr_hit2_like.json";
+      std::error_code ignored;
+      if (std::filesystem::is_regular_file(installed, ignored)) return installed.lexically_normal().string();
+   }
+   return GAZE_ROBOT_SIM_HAND_FILE;
+}
+
 gaze::HandModel hand_of(const Config &config) {
-   const std::string path = config.contains("hand") && config["hand"].is_string() ? config["hand"].get<std::string>()
-                                                                                   : std::string(GAZE_ROBOT_SIM_HAND_FILE);
+   std::string path = config.contains("hand") && config["hand"].is_string() ? config["hand"].get<std::string>() : "";
+   if (path.empty()) path = shipped_hand();
    try {
       return gaze::HandModel::load(path);
    } catch (const std::exception &e) {
