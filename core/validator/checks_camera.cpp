@@ -31,7 +31,7 @@ CapturedFrame capture(const ComponentInstance &camera, const gaze_pose_t &pose, 
 bool same_pose(const gaze_pose_t &a, const gaze_pose_t &b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 bool same_values(const std::vector<float> &a, const std::vector<float> &b) {
-   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 } // namespace
