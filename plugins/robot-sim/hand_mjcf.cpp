@@ -1,5 +1,7 @@
 #include "plugins/robot-sim/hand_mjcf.h"
 
+#include "plugins/robot-sim/mjcf_text.h"
+
 #include <Eigen/Geometry>
 
 #include <cstdio>
@@ -10,25 +12,10 @@ namespace gaze::sim {
 
 namespace {
 
-std::string number(double v) {
-   char text[40];
-   std::snprintf(text, sizeof text, "%.17g", v);
-   return text;
-}
-
-std::string vec3(const Eigen::Vector3d &v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
-
-/// MJCF quaternions are w x y z.
-std::string quat(const Eigen::Matrix3d &rotation) {
-   Eigen::Quaterniond q(rotation);
-   q.normalize();
-   if (q.w() < 0) q.coeffs() *= -1.0;
-   return number(q.w()) + " " + number(q.x()) + " " + number(q.y()) + " " + number(q.z());
-}
-
-std::string placement(const Eigen::Isometry3d &t) {
-   return "pos=\"" + vec3(t.translation()) + "\" quat=\"" + quat(t.linear()) + "\"";
-}
+using mjcf::number;
+using mjcf::placement;
+using mjcf::quat;
+using mjcf::vec3;
 
 const char *shape_name(gaze_primitive_shape_t shape) {
    switch (shape) {

@@ -1,6 +1,7 @@
 #include "plugins/robot-sim/lift_scene.h"
 
 #include "plugins/robot-sim/hand_mjcf.h"
+#include "plugins/robot-sim/mjcf_text.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -14,21 +15,9 @@ namespace gaze::sim {
 
 namespace {
 
-std::string number(double v) {
-   char text[40];
-   std::snprintf(text, sizeof text, "%.17g", v);
-   return text;
-}
-
-std::string vec3(const Eigen::Vector3d &v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
-
-std::string placement(const Eigen::Isometry3d &t) {
-   Eigen::Quaterniond q(t.linear());
-   q.normalize();
-   if (q.w() < 0) q.coeffs() *= -1.0;
-   return "pos=\"" + vec3(t.translation()) + "\" quat=\"" + number(q.w()) + " " + number(q.x()) + " " + number(q.y()) +
-          " " + number(q.z()) + "\"";
-}
+using mjcf::number;
+using mjcf::placement;
+using mjcf::vec3;
 
 // Collision bits: the table and the object carry contype 1, the hand contype 2; the table accepts
 // both, the object accepts the hand, the hand accepts nothing, so hand geoms never touch each other
