@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>
 
-#include <cstdio>
 #include <sstream>
 #include <string>
 
