@@ -6,8 +6,8 @@ a utility plugin through the host, checks a reach-to-grasp for collision, saves 
     python3 scripts/world_demo.py --utility gaze.utility.random --views 3 --output /tmp/demo
 
 The first view is the set's view 0 (fixed, as in the paper); every next one is the best unvisited
-view by the utility (ties: the lower index). The depth frames come from a noise-free pure-Python
-render of the scene (scripts/tabletop.py). Writes map.ot (checkpoint), map.bt (octovis), object.pcd
+view by the utility (ties: the lower index). The depth frames come from the simulated Carmine
+(gaze.camera.sim, the paper's mug1 on a table; view i has noise seed --seed + i). Writes map.ot (checkpoint), map.bt (octovis), object.pcd
 and object.ply (Γ with normals; PCL, MeshLab) and report.json, each file whole or not at all.
 """
 
@@ -21,7 +21,6 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 from cli import gaze, run  # noqa: E402  (beside this script)
-import tabletop  # noqa: E402  (beside this script)
 
 CENTRE = (0.0, 0.0, 0.05)  # the mug's middle: where the candidate views look
 
@@ -36,15 +35,14 @@ def parse_args(argv):
                    help="utility that picks the next view (default: %(default)s)")
     p.add_argument("--views", type=int, default=2, metavar="N",
                    help="views chosen by the utility after the first (default: %(default)s)")
-    p.add_argument("--scale", type=float, default=0.5,
-                   help="depth image size as a fraction of the Carmine's 640x480 (default: %(default)s)")
+    p.add_argument("--object", default="mug1", help="the paper object on the table (default: %(default)s)")
+    p.add_argument("--profile", default="nguyen2012", choices=("nguyen2012", "ideal"),
+                   help="the camera's noise profile (default: %(default)s)")
     p.add_argument("--resolution", type=float, default=0.0025, help="voxel edge, metres")
     p.add_argument("--seed", type=int, default=0, help="seed passed to the utility (default: 0)")
     args = p.parse_args(argv)
     if args.views < 0:
         p.error("--views must be >= 0")
-    if not 0.05 <= args.scale <= 1.0:
-        p.error("--scale must lie in [0.05, 1]")
     return args
 
 
@@ -78,25 +76,21 @@ def write_json(path, value):
     os.replace(tmp, path)
 
 
-def capture(world, pose, intrinsics):
-    depth = tabletop.render_depth(pose, intrinsics)
-    return world.integrate_depth(depth, intrinsics["width"], intrinsics["height"],
-                                 intrinsics=intrinsics, camera_pose=pose)
-
-
 def main(argv=None):
     args = parse_args(argv)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    intrinsics = tabletop.scaled_carmine(args.scale)
     views = gaze.hemisphere_views(centre=CENTRE)
-    record = {"utility": args.utility, "seed": args.seed, "scale": args.scale,
+    record = {"utility": args.utility, "seed": args.seed, "object": args.object, "profile": args.profile,
               "resolution": args.resolution, "views": [], "centre": CENTRE}
     started = time.monotonic()
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx, \
             gaze.World({"resolution": args.resolution,
                         "hand": gaze.data_path(gaze.DEFAULT_HAND)}) as world:
         utility = ctx.create(args.utility)
+        camera = ctx.create("gaze.camera.sim", {"profile": args.profile,
+                                                "scene": {"meshes": [{"object": args.object}]}})
+        record["camera_config"] = camera.config
         record["utility_config"] = utility.config
         record["world_config"] = world.config
         visited = []
@@ -111,7 +105,7 @@ def main(argv=None):
                     break
                 choice = max(free, key=lambda i: (scores[i], -i))
             visited.append(choice)
-            report = capture(world, views[choice].pose, intrinsics)
+            report = world.integrate_frame(camera.capture(views[choice].pose, seed=args.seed + step))
             seg = report["segmentation"]
             print("view %2d (%s): %s" % (choice, "first" if scores is None else
                                          "score %.6f" % scores[choice], seg["summary"]))

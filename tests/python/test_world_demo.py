@@ -36,7 +36,7 @@ class WorldDemoTest(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.out = Path(cls.tmp.name, "a")
-        cls.result = run("--output", str(cls.out), "--scale", "0.25", "--views", "1",
+        cls.result = run("--output", str(cls.out), "--views", "1",
                          "--resolution", "0.005")
 
     @classmethod
@@ -74,7 +74,7 @@ class WorldDemoTest(unittest.TestCase):
 
     def test_same_arguments_same_report(self):
         again = Path(self.tmp.name, "b")
-        result = run("--output", str(again), "--scale", "0.25", "--views", "1",
+        result = run("--output", str(again), "--views", "1",
                      "--resolution", "0.005")
         self.assertEqual(result.returncode, 0, result.stderr)
         a = without_timings(json.loads((self.out / "report.json").read_text()))
@@ -83,7 +83,7 @@ class WorldDemoTest(unittest.TestCase):
 
     def test_bad_utility_is_one_line(self):
         result = run("--output", str(Path(self.tmp.name, "c")), "--utility", "gaze.utility.nope",
-                     "--scale", "0.1")
+                     "--views", "0")
         self.assertNotEqual(result.returncode, 0)
         self.assertNotIn("Traceback", result.stderr)
         self.assertIn("gaze.utility.nope", result.stderr.strip().splitlines()[-1])
