@@ -20,6 +20,9 @@ add_library(gaze_core STATIC
   plugin/host_services.cpp
   plugin/utility_call.cpp
   plugin/camera_call.cpp
+  plugin/robot_call.cpp
+  plugin/owned_grasp.cpp
+  plugin/grasp_call.cpp
   plugin/search_path.cpp)
 target_include_directories(gaze_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaze_core PUBLIC gaze_core_geometry gaze_abi nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})

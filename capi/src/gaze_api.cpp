@@ -4,7 +4,9 @@
 #include "capi/src/api_error.h"
 #include "core/common/carmine.h"
 #include "core/plugin/camera_call.h"
+#include "core/plugin/grasp_call.h"
 #include "core/plugin/plugin_host.h"
+#include "core/plugin/robot_call.h"
 #include "core/plugin/search_path.h"
 #include "core/plugin/utility_call.h"
 #include "core/world/world.h"
@@ -18,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <vector>
 
 using gaze::api::guarded;
 using gaze::api::require;
@@ -32,6 +35,10 @@ struct gaze_world {
    std::unique_ptr<gaze::World> world;
    std::string config_json;
    std::string last_report = "{}";
+};
+
+struct gaze_grasp_list {
+   std::vector<gaze::OwnedGrasp> grasps;
 };
 
 struct gaze_instance {
@@ -384,5 +391,55 @@ GAZE_API gaze_status_t gaze_utility_evaluate(gaze_instance_t *instance, const ga
       gaze::evaluate_utility(*instance->component, query, scores, score_capacity);
    });
 }
+
+GAZE_API gaze_status_t gaze_robot_is_reachable(gaze_instance_t *instance, const gaze_pose_t *camera_pose,
+                                               int32_t *reachable) {
+   return guarded([&] {
+      checked(instance);
+      require(camera_pose, "camera_pose");
+      require(reachable, "reachable");
+      *reachable = gaze::robot_is_reachable(*instance->component, *camera_pose) ? 1 : 0;
+   });
+}
+
+GAZE_API gaze_status_t gaze_robot_execute_grasp(gaze_instance_t *instance, const gaze_grasp_t *grasp, uint64_t seed,
+                                                gaze_grasp_outcome_t *outcome) {
+   return guarded([&] {
+      checked(instance);
+      require(grasp, "grasp");
+      require(outcome, "outcome");
+      *outcome = gaze::robot_execute_grasp(*instance->component, *grasp, seed);
+   });
+}
+
+GAZE_API gaze_status_t gaze_grasp_plan(gaze_instance_t *instance, const gaze_grasp_request_t *request,
+                                       gaze_grasp_list_t **list) {
+   if (list) *list = nullptr;
+   return guarded([&] {
+      checked(instance);
+      require(request, "request");
+      require(list, "list");
+      gaze_grasp_query_t query{};
+      query.world = request->world ? gaze::world_ref(*request->world->world) : nullptr;
+      query.cloud = request->cloud;
+      query.max_grasps = request->max_grasps;
+      query.seed = request->seed;
+      query.time_limit = request->time_limit;
+      auto owned = std::make_unique<gaze_grasp_list>();
+      owned->grasps = gaze::plan_grasps(*instance->component, query);
+      *list = owned.release();
+   });
+}
+
+GAZE_API uint32_t gaze_grasp_list_count(const gaze_grasp_list_t *list) {
+   return list ? static_cast<uint32_t>(list->grasps.size()) : 0;
+}
+
+GAZE_API const gaze_grasp_t *gaze_grasp_list_get(const gaze_grasp_list_t *list, uint32_t index) {
+   if (!list || index >= list->grasps.size()) return nullptr;
+   return &list->grasps[index].view();
+}
+
+GAZE_API void gaze_grasp_list_destroy(gaze_grasp_list_t *list) { delete list; }
 
 } // extern "C"

@@ -4,7 +4,9 @@ add_executable(gaze_core_tests
   plugin/test_config_schema.cpp
   plugin/test_plugin_host.cpp
   plugin/test_utility_call.cpp
-  plugin/test_sdk_boundary.cpp)
+  plugin/test_sdk_boundary.cpp
+  plugin/test_robot_call.cpp
+  plugin/test_grasp_call.cpp)
 target_link_libraries(gaze_core_tests PRIVATE gaze_core GTest::gtest_main)
 target_include_directories(gaze_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(gaze_core_tests PRIVATE

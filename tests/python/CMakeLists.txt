@@ -13,6 +13,7 @@ set(GAZE_PYTHON_TEST_ENV
   "PYTHONPATH=${GAZE_REPO_DIR}/bindings/python"
   "GAZE_LIBRARY=$<TARGET_FILE:gaze>"
   "GAZE_PLUGIN_PATH=${GAZE_PLUGIN_BUILD_DIR}"
+  "GAZE_TEST_SDK_PLUGIN_DIR=${CMAKE_BINARY_DIR}/tests/sdk-plugin"
   "PYTHONDONTWRITEBYTECODE=1")
 if(GAZE_SANITIZE)
   # Python itself is not instrumented: the ASan runtime must be loaded first. libstdc++ is

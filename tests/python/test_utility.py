@@ -7,7 +7,6 @@ import unittest
 from pathlib import Path
 
 import gaze
-from gaze._types import gaze_contact_t, gaze_waypoint_t
 
 REPO = Path(__file__).resolve().parents[2]
 RANDOM = "gaze.utility.random"
@@ -115,18 +114,11 @@ class EvaluateTest(unittest.TestCase):
             self.utility.evaluate(self.views, intrinsics={"focal": 1.0})
 
     def test_grasp_and_contact_quality(self):
-        waypoints = (gaze_waypoint_t * 1)()
-        waypoints[0].wrist.orientation.w = 1.0
-        contacts = (gaze_contact_t * 2)()
-        for i, contact in enumerate(contacts):
-            contact.weight = 0.5
-            contact.position.x = 0.01 * i
-            contact.normal.z = 1.0
-        grasp = gaze.Grasp(grasp_type=b"pinch", log_likelihood=-1.0, quality=float("nan"),
-                           clearance=float("nan"), contact_count=2)
-        grasp.trajectory.waypoints = waypoints
-        grasp.trajectory.waypoint_count = 1
-        grasp.contacts = contacts
+        identity = gaze.Pose((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+        grasp = gaze.Grasp(trajectory=[gaze.Waypoint(identity)], grasp_type="pinch",
+                           log_likelihood=-1.0,
+                           contacts=[gaze.Contact((0.01 * i, 0.0, 0.0), (0.0, 0.0, 1.0), 0, 0.5)
+                                     for i in range(2)])
         scores = self.utility.evaluate(self.views, grasp=grasp, contact_quality=[2.0, 2.5])
         self.assertEqual(len(scores), 34)
         with self.assertRaises(gaze.InvalidArgumentError):
@@ -135,6 +127,9 @@ class EvaluateTest(unittest.TestCase):
             self.utility.evaluate(self.views, contact_quality=[2.0])
         with self.assertRaises(gaze.InvalidArgumentError):
             self.utility.evaluate(self.views, grasp="power")
+        raw, keep = grasp.to_struct()  # the ctypes struct is accepted as it is
+        self.assertEqual(len(self.utility.evaluate(self.views, grasp=raw)), 34)
+        del keep
 
     def test_bad_seed(self):
         with self.assertRaises(gaze.InvalidArgumentError):

@@ -22,7 +22,8 @@ from .camera import Camera, CloudFrame, DepthFrame
 from .hand import (DEFAULT_HAND, CollisionEstimate, Contact, HandInfo, Primitive, SweptVoxel,
                    Waypoint, data_path)
 from .world import VisibilitySummary, World, WorldInfo
-from ._types import gaze_grasp_t as Grasp, gaze_intrinsics_t as Intrinsics
+from .grasp import GRASP_RESULTS, Grasp, GraspOutcome, GraspSynthesizer, Robot
+from ._types import gaze_intrinsics_t as Intrinsics
 
 __version__ = "0.2.0"
 
@@ -57,6 +58,7 @@ __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
     "World", "WorldInfo", "VisibilitySummary", "Camera", "DepthFrame", "CloudFrame",
+    "Robot", "GraspSynthesizer", "GraspOutcome", "GRASP_RESULTS",
     "HandInfo", "Primitive", "Waypoint", "Contact", "CollisionEstimate", "SweptVoxel",
     "data_path", "DEFAULT_HAND",
     "Pose", "View", "look_at", "hemisphere_views", "Grasp", "Intrinsics",

@@ -15,7 +15,7 @@ import ctypes
 import ctypes.util
 import os
 import threading
-from ctypes import POINTER, c_char_p, c_double, c_float, c_uint32, c_uint64, c_void_p
+from ctypes import POINTER, c_char_p, c_double, c_float, c_int32, c_uint32, c_uint64, c_void_p
 from pathlib import Path
 
 from . import _types as T
@@ -111,6 +111,19 @@ FUNCTIONS = [
      [T.gaze_instance_p, POINTER(T.gaze_pose_t), c_uint64, POINTER(T.gaze_depth_frame_t),
       POINTER(T.gaze_cloud_t)],
      T.gaze_status_t, _check_status),
+    # robots
+    ("gaze_robot_is_reachable", [T.gaze_instance_p, POINTER(T.gaze_pose_t), POINTER(c_int32)],
+     T.gaze_status_t, _check_status),
+    ("gaze_robot_execute_grasp",
+     [T.gaze_instance_p, POINTER(T.gaze_grasp_t), c_uint64, POINTER(T.gaze_grasp_outcome_t)],
+     T.gaze_status_t, _check_status),
+    # grasp synthesizers
+    ("gaze_grasp_plan",
+     [T.gaze_instance_p, POINTER(T.gaze_grasp_request_t), POINTER(T.gaze_grasp_list_p)],
+     T.gaze_status_t, _check_status),
+    ("gaze_grasp_list_count", [T.gaze_grasp_list_p], c_uint32, None),
+    ("gaze_grasp_list_get", [T.gaze_grasp_list_p, c_uint32], POINTER(T.gaze_grasp_t), None),
+    ("gaze_grasp_list_destroy", [T.gaze_grasp_list_p], None, None),
     # utilities
     ("gaze_utility_evaluate",
      [T.gaze_instance_p, POINTER(T.gaze_utility_request_t), POINTER(c_double), c_uint32],

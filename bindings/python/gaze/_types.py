@@ -208,9 +208,14 @@ class _gaze_world(Structure):
     pass
 
 
+class _gaze_grasp_list(Structure):
+    pass
+
+
 gaze_context_p = POINTER(_gaze_context)
 gaze_instance_p = POINTER(_gaze_instance)
 gaze_world_p = POINTER(_gaze_world)
+gaze_grasp_list_p = POINTER(_gaze_grasp_list)
 
 # void (*)(void *user_data, gaze_log_severity_t, const char *source, const char *message)
 gaze_log_callback_t = CFUNCTYPE(None, c_void_p, gaze_log_severity_t, c_char_p, c_char_p)
@@ -230,6 +235,12 @@ class gaze_utility_request_t(Structure):
                 ("world", gaze_world_p), ("intrinsics", gaze_intrinsics_t), ("seed", c_uint64)]
 
 
+class gaze_grasp_request_t(Structure):
+    _fields_ = [("world", gaze_world_p), ("cloud", POINTER(gaze_cloud_t)),
+                ("max_grasps", c_uint32), ("reserved", c_uint32), ("seed", c_uint64),
+                ("time_limit", c_double)]
+
+
 #: every struct above by its C name, for the layout test
 STRUCTS = {cls.__name__: cls for cls in (
     gaze_version_t, gaze_message_t, gaze_vec3_t, gaze_quat_t, gaze_pose_t, gaze_view_t,
@@ -237,7 +248,7 @@ STRUCTS = {cls.__name__: cls for cls in (
     gaze_waypoint_t, gaze_trajectory_t, gaze_grasp_t, gaze_grasp_outcome_t,
     gaze_component_info_t, gaze_utility_request_t, gaze_world_info_t, gaze_visibility_query_t,
     gaze_visibility_summary_t, gaze_voxel_t, gaze_voxel_sink_t, gaze_hand_info_t,
-    gaze_collision_estimate_t, gaze_swept_volume_query_t)}
+    gaze_collision_estimate_t, gaze_swept_volume_query_t, gaze_grasp_request_t)}
 
 __all__ = [name for name in dir() if name.startswith(("gaze_", "GAZE_"))] + ["STRUCTS"]
 del ctypes

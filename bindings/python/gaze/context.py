@@ -501,7 +501,7 @@ class Utility(Component):
 
         `views`: gaze.View objects (their `index` must equal their position), gaze.Pose objects
         or (position, quaternion xyzw) pairs, or an N x 7 float64 buffer. `visited`: positions in
-        `views` already visited (V). `grasp`: a gaze_grasp_t (τ) or None; `contact_quality`: z_i
+        `views` already visited (V). `grasp`: a gaze.Grasp (τ, its contacts and F_τ), a raw gaze_grasp_t, or None; `contact_quality`: z_i
         per contact of `grasp`, or None. `intrinsics`: a gaze_intrinsics_t, a dict of its fields,
         or None for the default camera. `world`: a gaze.World the utility queries through the
         host (kept alive during the call), or None. The library checks the poses (finite, unit quaternion)
@@ -520,12 +520,16 @@ class Utility(Component):
             request.visited = ctypes.cast(visited_array, ctypes.POINTER(c_uint32))
         request.visited_count = len(visited)
         if grasp is not None:
+            from .grasp import Grasp
+            if isinstance(grasp, Grasp):
+                grasp, held = grasp.to_struct()
+                keep.extend(held)
             if isinstance(grasp, T.gaze_grasp_t):
                 request.grasp = ctypes.pointer(grasp)
                 keep.append(grasp)
             else:
-                raise InvalidArgumentError("grasp must be a gaze_grasp_t or None, got %r"
-                                           % (grasp,))
+                raise InvalidArgumentError("grasp must be a gaze.Grasp, a gaze_grasp_t or None, "
+                                           "got %r" % (grasp,))
         if contact_quality is not None:
             try:
                 values = [float(z) for z in contact_quality]

@@ -213,6 +213,52 @@ GAZE_API gaze_status_t gaze_camera_intrinsics(gaze_instance_t *instance, gaze_in
 GAZE_API gaze_status_t gaze_camera_capture(gaze_instance_t *instance, const gaze_pose_t *camera_pose, uint64_t seed,
                                            gaze_depth_frame_t *frame, gaze_cloud_t *cloud);
 
+/* ---- robots ----------------------------------------------------------------------------------- */
+
+/** Sets `*reachable` to 1 when the robot `instance` can put the camera's optical frame at
+ *  `camera_pose` (world), else 0. The pose is checked first (finite, unit quaternion). */
+GAZE_API gaze_status_t gaze_robot_is_reachable(gaze_instance_t *instance, const gaze_pose_t *camera_pose,
+                                               int32_t *reachable);
+
+/** Executes `grasp` with the robot `instance` and fills `*outcome` (caller-owned). The grasp is
+ *  checked first (GAZE_ERROR_INVALID_ARGUMENT naming the waypoint, joint or contact); a grasp that
+ *  fails to lift is GAZE_OK with `outcome->result` saying how; an error status means the execution
+ *  could not run. The host checks the outcome (known result, clean 0/1, NUL-terminated reason) and
+ *  reports a robot that breaks it as GAZE_ERROR_PLUGIN_FAULT. */
+GAZE_API gaze_status_t gaze_robot_execute_grasp(gaze_instance_t *instance, const gaze_grasp_t *grasp, uint64_t seed,
+                                                gaze_grasp_outcome_t *outcome);
+
+/* ---- grasp synthesizers ---------------------------------------------------------------------- */
+
+/** What to plan on. Borrowed for the duration of the call. */
+typedef struct gaze_grasp_request {
+   const gaze_world_t *world;   /**< the world the synthesizer reads (Γ, map, hand); or NULL */
+   const gaze_cloud_t *cloud;   /**< Γ to plan on; NULL: the synthesizer asks `world` for it */
+   uint32_t max_grasps;         /**< at most this many; 0: the synthesizer's default */
+   uint32_t reserved;           /**< zero */
+   uint64_t seed;
+   double time_limit;           /**< seconds of wall time; ≤ 0: the synthesizer's default */
+} gaze_grasp_request_t;
+
+/** Ranked grasps, best first, owned by the list. */
+typedef struct gaze_grasp_list gaze_grasp_list_t;
+
+/** Plans grasps with the synthesizer `instance` into a new list (`*list`, destroy it with
+ *  gaze_grasp_list_destroy). Finding no grasp is GAZE_OK with an empty list. Every grasp the plugin
+ *  pushes is checked (finite, unit normals, weights summing to 1, ranked best first, at most
+ *  max_grasps); a synthesizer that breaks this is GAZE_ERROR_PLUGIN_FAULT and no list is made. */
+GAZE_API gaze_status_t gaze_grasp_plan(gaze_instance_t *instance, const gaze_grasp_request_t *request,
+                                       gaze_grasp_list_t **list);
+
+/** The number of grasps in `list` (0 for NULL). */
+GAZE_API uint32_t gaze_grasp_list_count(const gaze_grasp_list_t *list);
+
+/** Grasp `index` of `list` (best first), valid until the list is destroyed; NULL when out of range. */
+GAZE_API const gaze_grasp_t *gaze_grasp_list_get(const gaze_grasp_list_t *list, uint32_t index);
+
+/** Frees `list` and its grasps. NULL is allowed. */
+GAZE_API void gaze_grasp_list_destroy(gaze_grasp_list_t *list);
+
 /* ---- utilities -------------------------------------------------------------------------------- */
 
 /** What to score. Borrowed for the duration of the call. */
