@@ -6,7 +6,8 @@ add_executable(gaze-validate
   checks_loading.cpp
   checks_camera.cpp
   checks_component.cpp
-  checks_kinds.cpp
+  checks_grasp_synthesizer.cpp
+  checks_robot.cpp
   checks_utility.cpp
   guarded_message.cpp
   hosted_plugin.cpp
@@ -18,5 +19,6 @@ add_executable(gaze-validate
   validation_world.cpp
   view_sets.cpp)
 target_link_libraries(gaze-validate PRIVATE gaze_core nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(gaze-validate PRIVATE GAZE_VALIDATOR_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gaze-validate PRIVATE GAZE_VALIDATOR_VERSION="${PROJECT_VERSION}"
+  GAZE_VALIDATOR_SOURCE_DATA="${PROJECT_SOURCE_DIR}/data")
 set_target_properties(gaze-validate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

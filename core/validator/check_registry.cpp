@@ -42,14 +42,14 @@ const std::vector<Check> &all_checks() {
       {"no-exceptions", "Calls with hostile but legal inputs (no message buffer, \"{}\" config, unknown ids, odd "
                         "view sets) never let a C++ exception out of the plugin.",
        &check_no_exceptions},
-      {"grasp-synthesizer-plan", "A grasp synthesizer's plan on a sample cloud pushes well-formed grasps (not "
-                                 "checked yet: needs the world model).",
+      {"grasp-synthesizer-plan", "A grasp synthesizer's plan on the validation can pushes well-formed grasps, best first, "
+                                 "fitting the hand, the same for the same seed when deterministic.",
        &check_grasp_synthesizer_plan},
       {"camera-capture", "A camera's capture pushes one well-formed frame per call (intrinsics and pose as asked), "
                          "the same for the same pose and seed.",
        &check_camera_capture},
-      {"robot-execute", "A robot's is_reachable and execute_grasp fill their outputs consistently (not checked yet: "
-                        "needs the simulator).",
+      {"robot-execute", "A robot's is_reachable is stable, execute_grasp of a grasp closing on air gives a "
+                        "well-formed outcome (the same for the same seed when deterministic), a wrong joint count is refused.",
        &check_robot_execute},
    };
    return checks;

@@ -1,9 +1,11 @@
 // gaze-validate: checks that a plugin file keeps the gaze plugin ABI's rules, one named check at a
 // time, each in a child process of its own (docs/plugin-guide.md, STYLE.md "clap-validator").
+#include "core/hand/hand_model.h"
 #include "core/plugin/plugin_call.h"
 #include "core/validator/check.h"
 #include "core/validator/isolation.h"
 #include "core/validator/report.h"
+#include "core/validator/validation_world.h"
 
 #include <gaze/version.h>
 
@@ -24,7 +26,7 @@ using namespace gaze::validator;
 constexpr int kExitUsage = 2;
 
 const char *const kUsage =
-   "usage: gaze-validate PLUGIN.so [--json] [--check NAME]... [--in-process] [--timeout SECONDS]\n"
+   "usage: gaze-validate PLUGIN.so [--json] [--check NAME]... [--in-process] [--timeout SECONDS] [--hand FILE]\n"
    "       gaze-validate --list [--json]\n"
    "       gaze-validate --help\n";
 
@@ -38,6 +40,8 @@ void print_help() {
                 "  --check NAME       run only this check (repeatable); see --list\n"
                 "  --in-process       run the checks in this process (for a debugger; a crash ends the run)\n"
                 "  --timeout SECONDS  per-check limit in child processes (default 30)\n"
+                "  --hand FILE        the gaze.hand/1 file grasping checks build grasps from (default: the\n"
+                "                     shipped DLR-HIT II-like hand)\n"
                 "  --list             print every check with what it verifies\n"
                 "  --help             print this help\n\n"
                 "Exit status: 0 when no check failed or crashed, 1 when one did, 2 for a usage error.\n";
@@ -111,6 +115,14 @@ int main(int argc, char **argv) {
          if (value.empty() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0 || seconds > 1e6)
             return usage_error("--timeout takes a positive number of seconds, not \"" + value + "\"");
          options.timeout_seconds = seconds;
+      } else if (is_option("--hand")) {
+         if (!value_of("--hand", value) || value.empty()) return usage_error("--hand needs a gaze.hand/1 file");
+         try {
+            (void)gaze::HandModel::load(value);
+         } catch (const std::exception &e) {
+            return usage_error(std::string("--hand: ") + e.what());
+         }
+         set_validation_hand(value);
       } else if (arg.size() > 1 && arg[0] == '-') {
          return usage_error("unknown option \"" + arg + "\"");
       } else if (!options.plugin.empty()) {

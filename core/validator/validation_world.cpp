@@ -1,6 +1,10 @@
 #include "core/validator/validation_world.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace gaze::validator {
@@ -8,6 +12,12 @@ namespace gaze::validator {
 namespace {
 
 constexpr double kRadius = 0.04, kHeight = 0.12;
+const char *const kShippedHand = "hands/dlr_hit2_like.json";
+
+std::string &chosen_hand() {
+   static std::string path;
+   return path;
+}
 
 /// The half of the can's side facing `eye` and the table grid around it, as world points.
 std::vector<float> can_on_table(const gaze_vec3_t &eye) {
@@ -33,6 +43,7 @@ World *build() {
    config.workspace_min = {-0.25, -0.25, -0.02};
    config.workspace_max = {0.25, 0.25, 0.35};
    config.perception.voxel_size = 0.01;
+   config.hand = validation_hand();
    auto *world = new World(config);
    for (const gaze_vec3_t &eye : {gaze_vec3_t{0.45, 0.0, 0.25}, gaze_vec3_t{-0.2, 0.4, 0.3}}) {
       const std::vector<float> xyz = can_on_table(eye);
@@ -47,6 +58,30 @@ World *build() {
 }
 
 } // namespace
+
+void set_validation_hand(const std::string &path) { chosen_hand() = path; }
+
+const std::string &validation_hand() {
+   if (chosen_hand().empty()) chosen_hand() = default_validation_hand();
+   return chosen_hand();
+}
+
+std::string default_validation_hand() {
+   namespace fs = std::filesystem;
+   std::vector<fs::path> candidates;
+   if (const char *env = std::getenv("GAZE_DATA_PATH")) {
+      std::stringstream entries(env);
+      for (std::string entry; std::getline(entries, entry, ':');)
+         if (!entry.empty()) candidates.push_back(fs::path(entry) / kShippedHand);
+   }
+   std::error_code error;
+   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+   if (!error) candidates.push_back(exe.parent_path() / ".." / "share" / "gaze" / kShippedHand);
+   candidates.push_back(fs::path(GAZE_VALIDATOR_SOURCE_DATA) / kShippedHand);
+   for (const fs::path &candidate : candidates)
+      if (fs::is_regular_file(candidate, error)) return fs::weakly_canonical(candidate, error).string();
+   return "";
+}
 
 const World &validation_world() {
    static const World *const world = build();  // never destroyed: checks may run until exit

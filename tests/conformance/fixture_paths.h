@@ -21,6 +21,12 @@ inline std::string information_gain_plugin() { return GAZE_INFORMATION_GAIN_PLUG
 /// @brief The real simulated depth camera.
 inline std::string camera_plugin() { return GAZE_CAMERA_SIM_PLUGIN; }
 
+/// @brief The real simulated robot (MuJoCo lift test).
+inline std::string robot_plugin() { return GAZE_ROBOT_SIM_PLUGIN; }
+
+/// @brief The SDK test plugin: a utility, camera, grasp synthesizer and robot that misbehave on request.
+inline std::string sdk_test_plugin() { return GAZE_SDK_TEST_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

@@ -105,6 +105,40 @@ TEST(Validator, RealSimulatedCameraPassesItsCaptureCheck) {
    EXPECT_EQ(report.at("checks")[0].at("status"), "passed") << run.output;
 }
 
+/// The status of `check` in a JSON report of `plugin` with `extra` arguments.
+std::string check_status(const std::string &plugin, const char *check, std::vector<std::string> extra = {}) {
+   std::vector<std::string> args{plugin, "--json", "--check", check};
+   args.insert(args.end(), extra.begin(), extra.end());
+   const ValidatorRun run = validate(args);
+   const nlohmann::json report = nlohmann::json::parse(run.output);
+   if (report.at("checks").size() != 1) return "no single check in " + run.output;
+   return report.at("checks")[0].at("status").get<std::string>() + ": " + report.at("checks")[0].at("message").get<std::string>();
+}
+
+TEST(Validator, RealSimulatedRobotPassesItsExecuteCheck) {
+   expect_clean(robot_plugin());
+   const std::string status = check_status(robot_plugin(), "robot-execute");
+   EXPECT_EQ(status.rfind("passed: 1 robot", 0), 0u) << status;
+   EXPECT_NE(status.find("waypoint 1 has 16 joints"), std::string::npos) << status;
+}
+
+TEST(Validator, CatchesARobotThatLiftsAir) {
+   const std::string status = check_status(sdk_test_plugin(), "robot-execute");
+   EXPECT_EQ(status.rfind("failed: gaze.test.sdk-robot: a hand closing on air", 0), 0u) << status;
+}
+
+TEST(Validator, CatchesGraspsThatDoNotFitTheHand) {
+   const std::string status = check_status(sdk_test_plugin(), "grasp-synthesizer-plan");
+   EXPECT_EQ(status.rfind("failed: gaze.test.sdk-grasp: grasp 0 waypoint 0: 2 joint values", 0), 0u) << status;
+}
+
+TEST(Validator, AMissingHandFileIsAUsageError) {
+   const ValidatorRun run = validate({robot_plugin(), "--hand", "/nonexistent/hand.json"});
+   EXPECT_EQ(run.exit_code, 2) << run.output << run.errors;
+   EXPECT_NE(run.errors.find("--hand: "), std::string::npos) << run.errors;
+   EXPECT_NE(run.errors.find("/nonexistent/hand.json"), std::string::npos) << run.errors;
+}
+
 TEST(Validator, GoodCFixturePasses) { expect_clean(fixture("fixture_good")); }
 
 TEST(Validator, EachDuplicateIdFixturePassesOnItsOwn) {
