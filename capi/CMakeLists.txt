@@ -6,7 +6,7 @@ target_include_directories(gaze_abi INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(gaze_abi PROPERTIES EXPORT_NAME abi)
 
-add_library(gaze SHARED src/gaze_api.cpp src/api_error.cpp)
+add_library(gaze SHARED src/gaze_api.cpp src/object_api.cpp src/api_error.cpp)
 add_library(gaze::gaze ALIAS gaze)
 # gaze_core is static and folded into libgaze.so; BUILD_INTERFACE keeps it out of the exported package.
 target_link_libraries(gaze PUBLIC gaze_abi PRIVATE $<BUILD_INTERFACE:gaze_core>)

@@ -326,4 +326,31 @@ void save_stl(const TriangleMesh &mesh, const std::string &path) {
    io::detail::write_file_atomically(path, [&](std::ostream &out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
+std::string format_ply_mesh(const TriangleMesh &mesh) {
+   check_mesh(mesh, "format_ply_mesh");
+   std::string out = "ply\nformat ascii 1.0\ncomment gaze mesh\nelement vertex " + num(mesh.vertex_count()) +
+                     "\nproperty float x\nproperty float y\nproperty float z\nelement face " + num(mesh.triangle_count()) +
+                     "\nproperty list uchar uint vertex_indices\nend_header\n";
+   for (size_t i = 0; i < mesh.vertex_count(); ++i)
+      out += io::detail::format_float(mesh.vertices[3 * i]) + " " + io::detail::format_float(mesh.vertices[3 * i + 1]) + " " +
+             io::detail::format_float(mesh.vertices[3 * i + 2]) + "\n";
+   for (size_t t = 0; t < mesh.triangle_count(); ++t)
+      out += "3 " + num(mesh.triangles[3 * t]) + " " + num(mesh.triangles[3 * t + 1]) + " " + num(mesh.triangles[3 * t + 2]) + "\n";
+   return out;
+}
+
+void save_ply_mesh(const TriangleMesh &mesh, const std::string &path) {
+   const std::string text = format_ply_mesh(mesh);
+   io::detail::write_file_atomically(path, [&](std::ostream &out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+}
+
+void save_mesh(const TriangleMesh &mesh, const std::string &path) {
+   std::string extension = std::filesystem::path(path).extension().string();
+   for (char &c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+   if (extension == ".obj") return save_obj(mesh, path);
+   if (extension == ".stl") return save_stl(mesh, path);
+   if (extension == ".ply") return save_ply_mesh(mesh, path);
+   fail(GAZE_ERROR_INVALID_ARGUMENT, path + ": unknown mesh extension \"" + extension + "\" (.obj, .stl or .ply)");
+}
+
 } // namespace gaze

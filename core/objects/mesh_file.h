@@ -2,7 +2,7 @@
 /// @file mesh_file.h
 /// @brief Triangle meshes from OBJ, STL (binary and ASCII) and PLY files, validated; OBJ and binary
 /// STL writers. PLY is read through core/io (parse_ply), which reads faces but writes only vertices,
-/// so meshes are written as OBJ or STL.
+/// so meshes get their own PLY writer here (ASCII, vertices and faces).
 ///
 /// What every reader refuses with GAZE_ERROR_IO "<name>: line N: …" (text) or "<name>: byte N: …"
 /// (binary): an empty file, a non-finite vertex coordinate, a face index outside the vertices, a
@@ -67,5 +67,16 @@ std::string format_stl(const TriangleMesh &mesh);
 
 /// @brief Writes format_stl() to `path` atomically. Throws as format_stl() and GAZE_ERROR_IO naming `path`.
 void save_stl(const TriangleMesh &mesh, const std::string &path);
+
+/// @brief ASCII PLY 1.0: `vertex` (float x y z) and `face` (uchar count, uint indices) elements,
+/// readable by parse_ply_mesh(), MeshLab and Blender. @throws Error as format_obj().
+std::string format_ply_mesh(const TriangleMesh &mesh);
+
+/// @brief Writes format_ply_mesh() to `path` atomically. Throws as format_ply_mesh() and GAZE_ERROR_IO.
+void save_ply_mesh(const TriangleMesh &mesh, const std::string &path);
+
+/// @brief Writes `mesh` as OBJ, STL or PLY by the extension of `path` (case-insensitive).
+/// @throws Error GAZE_ERROR_INVALID_ARGUMENT naming `path` for another extension, else as the writer.
+void save_mesh(const TriangleMesh &mesh, const std::string &path);
 
 } // namespace gaze

@@ -22,6 +22,7 @@ from .camera import Camera, CloudFrame, DepthFrame
 from .hand import (DEFAULT_HAND, CollisionEstimate, Contact, HandInfo, Primitive, SweptVoxel,
                    Waypoint, data_path)
 from .world import VisibilitySummary, World, WorldInfo
+from .objects import ObjectModel, paper_object_ids
 from .grasp import GRASP_RESULTS, Grasp, GraspOutcome, GraspSynthesizer, Robot
 from ._types import gaze_intrinsics_t as Intrinsics
 
@@ -58,7 +59,7 @@ __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
     "World", "WorldInfo", "VisibilitySummary", "Camera", "DepthFrame", "CloudFrame",
-    "Robot", "GraspSynthesizer", "GraspOutcome", "GRASP_RESULTS",
+    "Robot", "GraspSynthesizer", "GraspOutcome", "GRASP_RESULTS", "ObjectModel", "paper_object_ids",
     "HandInfo", "Primitive", "Waypoint", "Contact", "CollisionEstimate", "SweptVoxel",
     "data_path", "DEFAULT_HAND",
     "Pose", "View", "look_at", "hemisphere_views", "Grasp", "Intrinsics",

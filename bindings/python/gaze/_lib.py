@@ -111,6 +111,17 @@ FUNCTIONS = [
      [T.gaze_instance_p, POINTER(T.gaze_pose_t), c_uint64, POINTER(T.gaze_depth_frame_t),
       POINTER(T.gaze_cloud_t)],
      T.gaze_status_t, _check_status),
+    # objects
+    ("gaze_object_id_count", [], c_uint32, None),
+    ("gaze_object_id", [c_uint32], c_char_p, None),
+    ("gaze_object_create", [c_char_p, c_uint64, POINTER(T.gaze_object_p)],
+     T.gaze_status_t, _check_status),
+    ("gaze_object_load", [c_char_p, c_double, POINTER(T.gaze_object_p)],
+     T.gaze_status_t, _check_status),
+    ("gaze_object_destroy", [T.gaze_object_p], None, None),
+    ("gaze_object_info", [T.gaze_object_p], c_char_p, None),
+    ("gaze_object_mesh", [T.gaze_object_p, POINTER(T.gaze_mesh_t)], T.gaze_status_t, _check_status),
+    ("gaze_object_save", [T.gaze_object_p, c_char_p], T.gaze_status_t, _check_status),
     # robots
     ("gaze_robot_is_reachable", [T.gaze_instance_p, POINTER(T.gaze_pose_t), POINTER(c_int32)],
      T.gaze_status_t, _check_status),

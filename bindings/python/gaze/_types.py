@@ -212,10 +212,20 @@ class _gaze_grasp_list(Structure):
     pass
 
 
+class _gaze_object(Structure):
+    pass
+
+
 gaze_context_p = POINTER(_gaze_context)
 gaze_instance_p = POINTER(_gaze_instance)
 gaze_world_p = POINTER(_gaze_world)
 gaze_grasp_list_p = POINTER(_gaze_grasp_list)
+gaze_object_p = POINTER(_gaze_object)
+
+
+class gaze_mesh_t(Structure):
+    _fields_ = [("vertices", POINTER(c_float)), ("vertex_count", c_uint64),
+                ("triangles", POINTER(c_uint32)), ("triangle_count", c_uint64)]
 
 # void (*)(void *user_data, gaze_log_severity_t, const char *source, const char *message)
 gaze_log_callback_t = CFUNCTYPE(None, c_void_p, gaze_log_severity_t, c_char_p, c_char_p)
@@ -248,7 +258,7 @@ STRUCTS = {cls.__name__: cls for cls in (
     gaze_waypoint_t, gaze_trajectory_t, gaze_grasp_t, gaze_grasp_outcome_t,
     gaze_component_info_t, gaze_utility_request_t, gaze_world_info_t, gaze_visibility_query_t,
     gaze_visibility_summary_t, gaze_voxel_t, gaze_voxel_sink_t, gaze_hand_info_t,
-    gaze_collision_estimate_t, gaze_swept_volume_query_t, gaze_grasp_request_t)}
+    gaze_collision_estimate_t, gaze_swept_volume_query_t, gaze_grasp_request_t, gaze_mesh_t)}
 
 __all__ = [name for name in dir() if name.startswith(("gaze_", "GAZE_"))] + ["STRUCTS"]
 del ctypes

@@ -213,6 +213,47 @@ GAZE_API gaze_status_t gaze_camera_intrinsics(gaze_instance_t *instance, gaze_in
 GAZE_API gaze_status_t gaze_camera_capture(gaze_instance_t *instance, const gaze_pose_t *camera_pose, uint64_t seed,
                                            gaze_depth_frame_t *frame, gaze_cloud_t *cloud);
 
+/* ---- objects ---------------------------------------------------------------------------------- */
+
+/** An object to grasp: its triangle mesh, convex pieces for physics, mass properties (docs/objects.md). */
+typedef struct gaze_object gaze_object_t;
+
+/** A triangle mesh, borrowed from its object. */
+typedef struct gaze_mesh {
+   const float *vertices;     /**< x y z per vertex, metres, the object frame (resting on z = 0) */
+   uint64_t vertex_count;
+   const uint32_t *triangles; /**< three 0-based vertex indices per triangle, outward winding */
+   uint64_t triangle_count;
+} gaze_mesh_t;
+
+/** The number of built-in objects (the paper's 14). */
+GAZE_API uint32_t gaze_object_id_count(void);
+
+/** The id of built-in object `index` ("bowl_small", …, "toothpaste"), or NULL when out of range.
+ *  Static storage. */
+GAZE_API const char *gaze_object_id(uint32_t index);
+
+/** Generates built-in object `object_id`; `seed` 0 gives the paper14 parameters, others seeded
+ *  variations. An unknown id is GAZE_ERROR_NOT_FOUND listing the known ones. */
+GAZE_API gaze_status_t gaze_object_create(const char *object_id, uint64_t seed, gaze_object_t **object);
+
+/** Loads an object from an OBJ, STL or PLY mesh file (metres) of total `mass` kg, validated, with a
+ *  voxel-box approximation for physics. A malformed file fails naming its line or byte. */
+GAZE_API gaze_status_t gaze_object_load(const char *mesh_path, double mass, gaze_object_t **object);
+
+/** Frees `object`. NULL is allowed. */
+GAZE_API void gaze_object_destroy(gaze_object_t *object);
+
+/** The object as JSON (id, mass, density, centre_of_mass, inertia, transparent, parameters, bounds,
+ *  closed, pieces), owned by the object; NULL for a NULL object. */
+GAZE_API const char *gaze_object_info(const gaze_object_t *object);
+
+/** The object's triangle mesh, valid as long as the object. */
+GAZE_API gaze_status_t gaze_object_mesh(const gaze_object_t *object, gaze_mesh_t *mesh);
+
+/** Writes the object's mesh to `path` as OBJ, STL or PLY by its extension, atomically. */
+GAZE_API gaze_status_t gaze_object_save(const gaze_object_t *object, const char *path);
+
 /* ---- robots ----------------------------------------------------------------------------------- */
 
 /** Sets `*reachable` to 1 when the robot `instance` can put the camera's optical frame at
