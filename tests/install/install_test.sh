@@ -7,7 +7,8 @@
 #   3. run the installed gaze-validate on both plugins (skipped, loudly, while it is not built);
 #   4. compile a C program with `pkg-config --cflags --libs gaze` against the installed gaze.h and
 #      libgaze.so, load the example plugin, create it, score three views; check --modversion;
-#   5. drive the same plugin from the installed Python package.
+#   5. drive the same plugin from the installed Python package, and the installed simulated robot
+#      (its shipped hand found in the install) lifting the coke can; validate that robot too.
 # Everything is written under WORK (cleaned first). Run by CTest (tests/install/CMakeLists.txt).
 #
 # usage: install_test.sh SOURCE_DIR BUILD_DIR WORK_DIR C_COMPILER CXX_COMPILER VERSION PYTHON
@@ -165,7 +166,27 @@ with gaze.Context() as ctx:  # the default search path: the plugins installed be
     else:
         raise AssertionError("a bad config was accepted")
 print("python: height", scores, "distance", [round(s, 4) for s in near])
+
+# The installed simulated robot with its installed hand: the side power grasp lifts the coke can.
+import json
+hand_file = gaze.data_path(gaze.DEFAULT_HAND)
+assert hand_file.startswith(prefix), hand_file
+with open(hand_file) as f:
+    joints = [l["joint"] for l in json.load(f)["links"] if "joint" in l and "coupling" not in l["joint"]]
+closed = tuple(0.6 if abs(j.get("axis", [0, 0, 1])[2]) < 0.5 else 0.0 for j in joints)
+turn = (-0.5, 0.5, -0.5, 0.5)  # fingers along world +x, palm normal along world -y
+grasp = gaze.Grasp(trajectory=[gaze.Waypoint(gaze.Pose((-0.26, 0.047, 0.075), turn), (0.0,) * len(joints)),
+                               gaze.Waypoint(gaze.Pose((-0.16, 0.047, 0.075), turn), closed)])
+with gaze.Context() as ctx:
+    robot = ctx.create("gaze.robot.sim")
+    outcome = robot.execute(grasp)
+assert outcome.lifted, outcome
+with gaze.ObjectModel("coke") as can:
+    can_mass = can.info["mass"]
+print("python: the installed gaze.robot.sim lifted the %.3f kg can %.1f mm" % (can_mass, 1000 * outcome.lifted_height))
 EOF
+   "$PREFIX/bin/gaze-validate" "$PREFIX/lib/gaze/plugins/libgaze_robot_sim.so" --check robot-execute \
+      || die "gaze-validate on the installed robot plugin (its hand from $PREFIX/share/gaze/hands)"
 fi
 
 step "install test passed"
