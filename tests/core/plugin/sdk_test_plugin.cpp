@@ -1,5 +1,6 @@
 // A plugin written with the SDK whose utility misbehaves on request, so tests can see what the
 // trampolines make of each failure. Never installed.
+#include <gaze/sdk/cloud.hpp>
 #include <gaze/sdk/plugin.hpp>
 
 #include <algorithm>
@@ -70,7 +71,7 @@ const gaze_component_descriptor_t FixedCamera::descriptor = {
    GAZE_ABI_VERSION_INIT, GAZE_KIND_CAMERA, "gaze.test.sdk-camera", "SDK test camera", "gaze tests", "0.0.1",
    "A 4x3 depth camera that sees a wall at 1 m.", kNoFeatures, nullptr, 0};
 
-const char *const kGraspModes[] = {"ok", "none", "unranked", "nan-normal", "weights", "ignore-max", nullptr};
+const char *const kGraspModes[] = {"ok", "none", "unranked", "nan-normal", "weights", "ignore-max", "cloud-size", nullptr};
 const gaze_param_descriptor_t kGraspParams[] = {
    {"mode", GAZE_PARAM_STRING, "\"ok\"", 0, 0, kGraspModes, "what plan pushes"},
 };
@@ -84,6 +85,7 @@ public:
 
    void plan(const gaze_grasp_query_t &query, const gaze_grasp_sink_t &sink) override {
       if (mode_ == "none") return;
+      if (mode_ == "cloud-size") return push_cloud_size(query, sink);
       const uint32_t count = mode_ == "ignore-max" ? 5 : (query.max_grasps ? std::min<uint32_t>(query.max_grasps, 3) : 3);
       for (uint32_t i = 0; i < count; ++i) {
          const double joints[2] = {0.1 * i, 0.2};
@@ -109,6 +111,18 @@ public:
    }
 
 private:
+   /// One grasp whose log-likelihood is minus the size of Γ as gaze::sdk::query_cloud sees it.
+   void push_cloud_size(const gaze_grasp_query_t &query, const gaze_grasp_sink_t &sink) {
+      const gaze::sdk::CloudCopy cloud = gaze::sdk::query_cloud(*this, query);
+      gaze_waypoint_t waypoint{{{0, 0, 0}, {0, 0, 0, 1}}, nullptr, 0, 0, nullptr};
+      gaze_grasp_t grasp{};
+      grasp.grasp_type = cloud.has_normals() ? "with-normals" : "without-normals";
+      grasp.trajectory.waypoints = &waypoint;
+      grasp.trajectory.waypoint_count = 1;
+      grasp.log_likelihood = -static_cast<double>(cloud.size());
+      sink.push(&sink, &grasp);
+   }
+
    std::string mode_;
 };
 

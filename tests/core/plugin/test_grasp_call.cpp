@@ -57,6 +57,25 @@ TEST_F(GraspCall, AMalformedGraspIsAPluginFaultNamingIt) {
    EXPECT_TRUE(test::throws_error(GAZE_ERROR_PLUGIN_FAULT, {"more grasps than max_grasps (2)"}, [&] { plan("ignore-max", 2); }));
 }
 
+TEST_F(GraspCall, TheSdkCopiesTheQueryCloudWithItsStride) {
+   auto synthesizer = host_.create("gaze.test.sdk-grasp", R"({"mode": "cloud-size"})");
+   // Interleaved records: x y z nx ny nz, one stride for both arrays.
+   const float records[12] = {0, 0, 0, 0, 0, 1, 0.1f, 0, 0, 0, 0, 1};
+   gaze_cloud_t cloud{};
+   cloud.count = 2;
+   cloud.stride = 6 * sizeof(float);
+   cloud.positions = records;
+   cloud.normals = records + 3;
+   gaze_grasp_query_t query{};
+   query.cloud = &cloud;
+   std::vector<OwnedGrasp> grasps = plan_grasps(*synthesizer, query);
+   ASSERT_EQ(grasps.size(), 1u);
+   EXPECT_DOUBLE_EQ(grasps[0].view().log_likelihood, -2.0);
+   EXPECT_STREQ(grasps[0].view().grasp_type, "with-normals");
+   query.cloud = nullptr;  // and no world: the SDK says what is missing
+   EXPECT_TRUE(test::throws_error(GAZE_ERROR_NOT_AVAILABLE, {"neither a cloud nor a world"}, [&] { plan_grasps(*synthesizer, query); }));
+}
+
 TEST_F(GraspCall, ChecksTheQueryCloud) {
    auto synthesizer = host_.create("gaze.test.sdk-grasp", nullptr);
    const float points[6] = {0, 0, 0, std::numeric_limits<float>::infinity(), 0, 0};
