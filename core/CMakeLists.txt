@@ -38,4 +38,5 @@ foreach(module world views io mapping visibility perception hand objects)
   endif()
 endforeach()
 
+add_subdirectory(collision)
 add_subdirectory(validator)

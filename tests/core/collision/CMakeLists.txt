@@ -1,0 +1,2 @@
+target_sources(gaze_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_hand_collision.cpp)
+target_link_libraries(gaze_core_tests PRIVATE gaze_core_collision)
