@@ -13,6 +13,7 @@ packages=(
   libembree-dev                             # ray casting of the simulated depth camera (Embree 3)
   libmujoco-dev                             # the simulated robot: hand model and lift test (MuJoCo 2.2.2)
   libpcl-dev                                # table segmentation, clustering, normals (large: ~470 packages)
+  libnlopt-cxx-dev libqhull-dev             # grasp synthesis: local optimisation, Ferrari–Canny wrench hull
   python3                                   # bindings, scripts, Python tests (stdlib only)
 )
 
