@@ -59,34 +59,31 @@ struct QhullSession {
 
 } // namespace
 
-HullOriginMargin hull_origin_margin(const std::vector<double> &points, int dimension) {
-   HullOriginMargin result;
-   if (dimension < 2 || points.size() % static_cast<size_t>(dimension) != 0) {
-      result.error = "point array of " + std::to_string(points.size()) + " values is not a multiple of dimension " +
-                     std::to_string(dimension);
-      return result;
-   }
+namespace {
+
+/// One Qhull run with `options`; fills `result` (built or error).
+void run_qhull(const std::vector<double> &points, int dimension, const char *options, HullOriginMargin &result) {
    MessageStream messages;
    if (!messages.file()) {
       result.error = "cannot open a message stream for Qhull";
-      return result;
+      return;
    }
    // Qhull keeps a pointer to the coordinates and, with ismalloc false, never writes or frees them;
-   // its signature is not const-correct.
+   // its signature is not const-correct, nor is it for the command.
    std::vector<coordT> coordinates(points.begin(), points.end());
-   char command[] = "qhull";  // plain hull; Qhull merges coplanar facets itself (Qx by default in 5-d and up)
+   std::string command = options;
    const int count = static_cast<int>(points.size() / static_cast<size_t>(dimension));
 
    QhullSession session(messages.file());
    qhT *qh = &session.qh;
-   result.qhull_code = qh_new_qhull(qh, dimension, count, coordinates.data(), False, command, nullptr, messages.file());
+   result.qhull_code = qh_new_qhull(qh, dimension, count, coordinates.data(), False, command.data(), nullptr, messages.file());
    if (result.qhull_code != qh_ERRnone) {
       result.error = messages.first_line();
       if (result.error.empty()) result.error = "Qhull failed with exit code " + std::to_string(result.qhull_code);
-      return result;
+      return;
    }
-
    result.margin = std::numeric_limits<double>::infinity();
+   result.facet_count = 0;
    facetT *facet;
    FORALLfacets {
       ++result.facet_count;
@@ -98,9 +95,29 @@ HullOriginMargin hull_origin_margin(const std::vector<double> &points, int dimen
    }
    if (result.facet_count == 0 || !std::isfinite(result.margin)) {
       result.error = "Qhull returned no usable facet";
+      return;
+   }
+   result.error.clear();
+   result.built = true;
+}
+
+} // namespace
+
+HullOriginMargin hull_origin_margin(const std::vector<double> &points, int dimension) {
+   HullOriginMargin result;
+   if (dimension < 2 || points.size() % static_cast<size_t>(dimension) != 0) {
+      result.error = "point array of " + std::to_string(points.size()) + " values is not a multiple of dimension " +
+                     std::to_string(dimension);
       return result;
    }
-   result.built = true;
+   run_qhull(points, dimension, "qhull Q0", result);
+   // Input, singular-input and memory errors do not depend on merging; precision, topology and
+   // wide-facet errors do.
+   if (result.built || result.qhull_code == qh_ERRinput || result.qhull_code == qh_ERRsingular ||
+       result.qhull_code == qh_ERRmem)
+      return result;
+   result.merged = true;
+   run_qhull(points, dimension, "qhull", result);  // Qhull's default merging (Qx in 5-d and up)
    return result;
 }
 

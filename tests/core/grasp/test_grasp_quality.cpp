@@ -8,7 +8,7 @@
 #include "tests/core/test_support.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,11 +68,13 @@ double brute_force_margin(const std::vector<double> &w) {
    double best = std::numeric_limits<double>::infinity();
    std::vector<int> pick = {0, 1, 2, 3, 4, 5};
    while (true) {
-      Eigen::Matrix<double, 5, 6> edges;
-      for (int k = 1; k < 6; ++k) edges.row(k - 1) = (point(pick[k]) - point(pick[0])).transpose();
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(edges, Eigen::ComputeFullV);
-      if (svd.singularValues()(4) > 1e-9 * svd.singularValues()(0)) {
-         const Eigen::Matrix<double, 6, 1> a = svd.matrixV().col(5);
+      Eigen::Matrix<double, 6, 5> edges;
+      for (int k = 1; k < 6; ++k) edges.col(k - 1) = point(pick[k]) - point(pick[0]);
+      Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, 5>> qr(edges);
+      qr.setThreshold(1e-9);
+      if (qr.rank() == 5) {
+         // The last column of Q is orthogonal to the five edge vectors: the hyperplane's normal.
+         const Eigen::Matrix<double, 6, 1> a = qr.householderQ() * Eigen::Matrix<double, 6, 1>::Unit(5);
          const double b = a.dot(point(pick[0]));
          double above = -std::numeric_limits<double>::infinity(), below = std::numeric_limits<double>::infinity();
          for (int i = 0; i < n; ++i) {
@@ -360,15 +362,34 @@ TEST(WrenchHull, QhullFailuresComeBackAsResultsWithoutOutput) {
    EXPECT_NE(odd.error.find("multiple"), std::string::npos) << odd.error;
 }
 
+TEST(WrenchHull, AnUnmergedPrecisionFailureFallsBackToMerging) {
+   // Contacts at ±x, ±y on a sphere with 6-edge cones: many coplanar wrenches, on which the
+   // unmerged pass reports a precision error; the merged pass agrees with the enumeration.
+   const auto w = gaze::contact_wrenches(on_sphere({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}}),
+                                         Eigen::Vector3d::Zero(), 0.5, 6, 1.0);
+   testing::internal::CaptureStderr();
+   const auto r = gaze::hull_origin_margin(w, 6);
+   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+   ASSERT_TRUE(r.built) << r.error;
+   EXPECT_TRUE(r.merged);
+   EXPECT_NEAR(r.margin, brute_force_margin(w), 1e-9);
+   EXPECT_GT(r.margin, 0.0);
+   // The tetrahedron's wrenches need no merging.
+   const auto t = gaze::hull_origin_margin(
+       gaze::contact_wrenches(on_sphere(tetrahedron()), Eigen::Vector3d::Zero(), 0.5, 8, 1.0), 6);
+   ASSERT_TRUE(t.built) << t.error;
+   EXPECT_FALSE(t.merged);
+}
+
 TEST(WrenchHull, CubeAboutTheOriginHasMarginOne) {
-   // The 64 corners of [−1, 1]^6: 12 facets at distance 1.
+   // The 64 corners of [−1, 1]^6: 12 facets at distance 1 (more when Qhull leaves them triangulated).
    std::vector<double> cube;
    for (int corner = 0; corner < 64; ++corner)
       for (int k = 0; k < 6; ++k) cube.push_back((corner >> k) & 1 ? 1.0 : -1.0);
    const auto r = gaze::hull_origin_margin(cube, 6);
    ASSERT_TRUE(r.built) << r.error;
    EXPECT_NEAR(r.margin, 1.0, 1e-12);
-   EXPECT_EQ(r.facet_count, 12u);
+   EXPECT_GE(r.facet_count, 12u);
    // Shifted by 0.25 along axis 2: the nearest facet is x_2 = 1 at 0.75, outward normal +e_2.
    for (size_t i = 2; i < cube.size(); i += 6) cube[i] -= 0.25;
    const auto shifted = gaze::hull_origin_margin(cube, 6);
