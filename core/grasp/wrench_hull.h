@@ -33,11 +33,13 @@ struct HullOriginMargin {
 };
 
 /// @brief The hull of `count` points of dimension `dimension` stored row by row in `points`.
-/// First without facet merging (Qhull's `Q0`: about 4× faster on cone wrenches; where it succeeds its
-/// margin agreed with the merged hull's to 1e-13 in 600 test grasps), then, when that reports a precision, topology or wide-facet error, with Qhull's default merging, which handles
-/// the coplanar sets polygonal friction cones produce. Qhull's errors (too few points, a flat initial simplex, precision trouble, out of memory) come
-/// back as `built == false` with its message, never as an abort or a message on stderr; Qhull's
-/// long jumps stay inside qh_new_qhull. One qhT per call: [thread-safe].
+/// First without facet merging (Qhull's `Q0`: about 4× faster on cone wrenches; where it succeeded
+/// its margin agreed with the merged hull's to 1e-13 in 600 test grasps), then, when that reports a
+/// precision, topology or wide-facet error, with Qhull's default merging, which handles the coplanar
+/// sets polygonal friction cones produce. Qhull's errors (too few points, a flat initial simplex,
+/// precision trouble, out of memory) come back as `built == false` with its message, never as an
+/// abort or a message on stderr; Qhull's long jumps stay inside qh_new_qhull. One qhT per call:
+/// [thread-safe].
 /// @note The caller checks that the values are finite and that count > dimension; this function
 /// does not refuse NaN, it reports Qhull's failure on it.
 HullOriginMargin hull_origin_margin(const std::vector<double> &points, int dimension);
