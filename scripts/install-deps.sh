@@ -14,6 +14,7 @@ packages=(
   libmujoco-dev                             # the simulated robot: hand model and lift test (MuJoCo 2.2.2)
   libpcl-dev                                # table segmentation, clustering, normals (large: ~470 packages)
   libfcl-dev                                # collision checks of grasp candidates (FCL 0.7)
+  libnlopt-cxx-dev libqhull-dev             # grasp synthesis: local optimisation, Ferrari–Canny wrench hull
   python3                                   # bindings, scripts, Python tests (stdlib only)
 )
 
