@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev                             # linear algebra
   libtbb-dev                                # parallel loops (oneTBB)
   libembree-dev                             # ray casting of the simulated depth camera (Embree 3)
+  libpng-dev zlib1g-dev                     # 16-bit depth PNGs of recorded sessions (gaze.camera.replay)
   libmujoco-dev                             # the simulated robot: hand model and lift test (MuJoCo 2.2.2)
   libpcl-dev                                # table segmentation, clustering, normals (large: ~470 packages)
   python3                                   # bindings, scripts, Python tests (stdlib only)
