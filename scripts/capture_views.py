@@ -21,9 +21,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
 from cli import gaze, run  # noqa: E402  (beside this script)
-
-PAPER14 = ("bowl_small", "bucket", "chopsticks", "coke", "cup1", "dustpan", "glass2", "guttering",
-           "jug", "mrmuscle", "mug1", "rennie", "stand2", "toothpaste")
+from sim_views import PAPER14, atomic_write, candidate_views, object_scene  # noqa: E402
 
 
 def parse_args(argv):
@@ -42,15 +40,6 @@ def parse_args(argv):
     return args
 
 
-def atomic_write(path, data):
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
 def depth_picture(frame):
     return pictures.png_grey(frame.width, frame.height,
                              pictures.depth_rows(frame.depth, frame.width, frame.height))
@@ -60,8 +49,8 @@ def main(argv=None):
     args = parse_args(argv)
     out = Path(args.output or os.path.join("out", "views", args.object))
     out.mkdir(parents=True, exist_ok=True)
-    scene = {"meshes": [{"object": args.object, "seed": args.object_seed}]}
-    views = gaze.hemisphere_views(centre=(0.0, 0.0, 0.05))[:args.views]
+    scene = object_scene(args.object, args.object_seed)
+    views = candidate_views(gaze, args.views)
     record = {"object": args.object, "object_seed": args.object_seed, "profile": args.profile,
               "seed": args.seed, "views": []}
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx, \

@@ -5,6 +5,7 @@ set(GAZE_CONFORMANCE_DEFINITIONS
   GAZE_RANDOM_PLUGIN="$<TARGET_FILE:gaze_utility_random>"
   GAZE_INFORMATION_GAIN_PLUGIN="$<TARGET_FILE:gaze_utility_information_gain>"
   GAZE_CAMERA_SIM_PLUGIN="$<TARGET_FILE:gaze_camera_sim>"
+  GAZE_CAMERA_REPLAY_PLUGIN="$<TARGET_FILE:gaze_camera_replay>"
   GAZE_VALIDATE="$<TARGET_FILE:gaze-validate>")
 
 add_executable(gaze_conformance_host_tests host_refusal_test.cpp host_fault_test.cpp fixture_paths.h)
@@ -20,7 +21,7 @@ add_executable(gaze_conformance_validator_tests validator_test.cpp fixture_paths
 target_link_libraries(gaze_conformance_validator_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(gaze_conformance_validator_tests PRIVATE ${GAZE_CONFORMANCE_DEFINITIONS})
 add_dependencies(gaze_conformance_validator_tests gaze_fixtures gaze_utility_random gaze_utility_information_gain
-                 gaze_camera_sim gaze-validate)
+                 gaze_camera_sim gaze_camera_replay gaze-validate)
 gtest_discover_tests(gaze_conformance_validator_tests
   TEST_PREFIX "conformance.validator."
   NO_PRETTY_VALUES

@@ -21,6 +21,9 @@ inline std::string information_gain_plugin() { return GAZE_INFORMATION_GAIN_PLUG
 /// @brief The real simulated depth camera.
 inline std::string camera_plugin() { return GAZE_CAMERA_SIM_PLUGIN; }
 
+/// @brief The real replay camera (plugins/camera-replay).
+inline std::string replay_camera_plugin() { return GAZE_CAMERA_REPLAY_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

@@ -105,6 +105,18 @@ TEST(Validator, RealSimulatedCameraPassesItsCaptureCheck) {
    EXPECT_EQ(report.at("checks")[0].at("status"), "passed") << run.output;
 }
 
+TEST(Validator, RealReplayCameraPassesAndSkipsCaptureForWantOfARecording) {
+   // Without a session config it has no frames: every capture is GAZE_ERROR_NOT_FOUND, which the
+   // capture check accepts as a well-formed answer and reports as a skip with the camera's reason.
+   expect_clean(replay_camera_plugin());
+   const ValidatorRun run = validate({replay_camera_plugin(), "--json", "--check", "camera-capture"});
+   const nlohmann::json report = nlohmann::json::parse(run.output);
+   ASSERT_EQ(report.at("checks").size(), 1u) << run.output;
+   EXPECT_EQ(report.at("checks")[0].at("status"), "skipped") << run.output;
+   const std::string message = report.at("checks")[0].at("message");
+   EXPECT_NE(message.find("the session has no frames"), std::string::npos) << message;
+}
+
 TEST(Validator, GoodCFixturePasses) { expect_clean(fixture("fixture_good")); }
 
 TEST(Validator, EachDuplicateIdFixturePassesOnItsOwn) {

@@ -1,0 +1,36 @@
+"""What the capture scripts share: the paper's 14 objects, the scene of one object on the table, the
+34 candidate views around it, and whole-or-nothing file writes (standard library only)."""
+
+import os
+
+PAPER14 = ("bowl_small", "bucket", "chopsticks", "coke", "cup1", "dustpan", "glass2", "guttering",
+           "jug", "mrmuscle", "mug1", "rennie", "stand2", "toothpaste")
+
+#: where the candidate views look: 5 cm above the table at the object's foot
+VIEW_CENTRE = (0.0, 0.0, 0.05)
+
+
+def object_scene(name, seed=0):
+    """The gaze.camera.sim scene config of one paper object on the default table."""
+    return {"meshes": [{"object": name, "seed": seed}]}
+
+
+def candidate_views(gaze, count=34):
+    """The first `count` of the paper's 34 views (gaze.View, index 0..33) around VIEW_CENTRE."""
+    return gaze.hemisphere_views(centre=VIEW_CENTRE)[:count]
+
+
+def fsync_write(path, data):
+    """Writes `data` to `path` and fsyncs it (no rename: for files inside a folder that is renamed
+    into place as a whole)."""
+    with open(path, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def atomic_write(path, data):
+    """Writes `data` to `path` (a pathlib.Path) whole or not at all: a temporary file, fsync, rename."""
+    tmp = path.with_name(path.name + ".tmp")
+    fsync_write(tmp, data)
+    os.replace(tmp, path)
