@@ -51,8 +51,9 @@ json raw_frame(const gaze_pose_t &pose, const char *file, int view) {
    return {{"pose", pose_json(pose)}, {"view", view}, {"depth_raw", file}};
 }
 
-json index_of(const json &frames, const gaze_intrinsics_t &k = kSmall) {
-   return {{"format", "gaze.session/1"}, {"intrinsics", intrinsics_json(k)}, {"frames", frames}};
+/// A session.json; the frames as a vector, since a braced list of one json would not be an array.
+json index_of(const std::vector<json> &frames, const gaze_intrinsics_t &k = kSmall) {
+   return {{"format", "gaze.session/1"}, {"intrinsics", intrinsics_json(k)}, {"frames", json(frames)}};
 }
 
 /// A sink that copies every frame it is given.
@@ -64,14 +65,14 @@ struct CopyingSink {
 
    gaze_frame_sink_t table() {
       return {this,
-              [](const gaze_frame_sink_t *sink, const gaze_depth_frame_t *f) {
+              [](const gaze_frame_sink_t *sink, const gaze_depth_frame_t *f) -> gaze_status_t {
                  auto *self = static_cast<CopyingSink *>(sink->context);
                  ++self->depth_pushes;
                  self->last = *f;
                  self->depth.assign(f->depth, f->depth + f->intrinsics.width * f->intrinsics.height);
                  return GAZE_OK;
               },
-              [](const gaze_frame_sink_t *sink, const gaze_cloud_t *c) {
+              [](const gaze_frame_sink_t *sink, const gaze_cloud_t *c) -> gaze_status_t {
                  auto *self = static_cast<CopyingSink *>(sink->context);
                  ++self->cloud_pushes;
                  self->points.assign(c->positions, c->positions + 3 * c->count);
@@ -253,7 +254,7 @@ TEST_F(CameraReplayPlugin, RefusesBadPosesAndSinks) {
    gaze_message_t message = {buffer, sizeof buffer};
    EXPECT_EQ(camera(*instance).capture(&instance->component(), &kPoseA, 1, &no_depth, &message), GAZE_ERROR_INVALID_ARGUMENT);
    EXPECT_NE(std::string(buffer).find("push_depth"), std::string::npos) << buffer;
-   const gaze_frame_sink_t refusing = {&sink, [](const gaze_frame_sink_t *, const gaze_depth_frame_t *) { return GAZE_ERROR_STATE; },
+   const gaze_frame_sink_t refusing = {&sink, [](const gaze_frame_sink_t *, const gaze_depth_frame_t *) -> gaze_status_t { return GAZE_ERROR_STATE; },
                                        nullptr};
    EXPECT_EQ(camera(*instance).capture(&instance->component(), &kPoseA, 1, &refusing, &message), GAZE_ERROR_STATE);
    EXPECT_NE(std::string(buffer).find("sink refused"), std::string::npos) << buffer;
@@ -269,8 +270,11 @@ TEST_F(CameraReplayPlugin, RefusesEveryMalformedSessionNamingTheFileAndTheKey) {
    folder.write("small.png", grey_png(4, 6, std::vector<uint16_t>(24, 1)));
    folder.write("cut.png", good_png.substr(0, good_png.size() - 20));
    std::string bad_crc = good_png;
-   bad_crc[bad_crc.size() - 17] ^= 0x40;  // a byte of the IDAT data: its CRC no longer fits
+   bad_crc[30] ^= 0x40;  // a byte of IHDR's CRC (8 signature + 4 length + 4 type + 13 data bytes before it)
    folder.write("crc.png", bad_crc);
+   std::string bad_data = good_png;
+   bad_data[bad_data.size() - 17] ^= 0x40;  // the last byte of the zlib stream in IDAT: its Adler-32
+   folder.write("adler.png", bad_data);
    folder.write("text.png", "P2 8 6 255\n");
    folder.write("empty.png", "");
    folder.write("cut.f32", raw_depth(pattern(0.5f)).substr(0, 100));
@@ -294,11 +298,11 @@ TEST_F(CameraReplayPlugin, RefusesEveryMalformedSessionNamingTheFileAndTheKey) {
    long_q["pose"]["orientation"] = {0.5, 0.5, 0.5, 0.6};
    json bad_fx = index_of({raw_frame(kPoseA, "good.f32", 0)});
    bad_fx["intrinsics"]["fx"] = 0;
-   json unknown_top = index_of(json::array());
+   json unknown_top = index_of(std::vector<json>{});
    unknown_top["colour"] = "red";
-   json wrong_format = index_of(json::array());
+   json wrong_format = index_of(std::vector<json>{});
    wrong_format["format"] = "gaze.session/2";
-   json wide = index_of(json::array());
+   json wide = index_of(std::vector<json>{});
    wide["intrinsics"]["width"] = 100000;
 
    struct Case {
@@ -311,7 +315,8 @@ TEST_F(CameraReplayPlugin, RefusesEveryMalformedSessionNamingTheFileAndTheKey) {
       {index_of({with(png, "depth_png", "eight.png")}), GAZE_ERROR_IO, {"frames[0].depth_png", "eight.png", "bit depth 8"}},
       {index_of({with(png, "depth_png", "small.png")}), GAZE_ERROR_IO, {"small.png", "4 x 6", "8 x 6"}},
       {index_of({with(png, "depth_png", "cut.png")}), GAZE_ERROR_IO, {"cut.png", "truncated"}},
-      {index_of({with(png, "depth_png", "crc.png")}), GAZE_ERROR_IO, {"crc.png", "CRC"}},
+      {index_of({with(png, "depth_png", "crc.png")}), GAZE_ERROR_IO, {"crc.png", "IHDR: CRC error"}},
+      {index_of({with(png, "depth_png", "adler.png")}), GAZE_ERROR_IO, {"adler.png", "incorrect data check"}},
       {index_of({with(png, "depth_png", "text.png")}), GAZE_ERROR_IO, {"text.png", "not a PNG"}},
       {index_of({with(png, "depth_png", "empty.png")}), GAZE_ERROR_IO, {"empty.png", "empty file"}},
       {index_of({with(with(png, "depth_png", "good.png"), "depth_scale", -1)}), GAZE_ERROR_IO, {"frames[0].depth_scale", "positive"}},
@@ -337,7 +342,13 @@ TEST_F(CameraReplayPlugin, RefusesEveryMalformedSessionNamingTheFileAndTheKey) {
    for (const Case &c : cases) {
       SCOPED_TRACE(c.index.dump());
       folder.write_index(c.index);
-      EXPECT_TRUE(test::throws_error(c.status, c.fragments, [&] { create({{"session", folder.str()}}); }));
+      try {
+         create({{"session", folder.str()}});
+         ADD_FAILURE() << "accepted";
+      } catch (const Error &e) {
+         EXPECT_EQ(e.status(), c.status) << e.what();
+         for (const char *fragment : c.fragments) EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << fragment << " in: " << e.what();
+      }
    }
    folder.write("session.json", "{\"format\": \"gaze.session/1\", ");
    EXPECT_TRUE(test::throws_error(GAZE_ERROR_IO, {"session.json", "not valid JSON"}, [&] { create({{"session", folder.str()}}); }));
