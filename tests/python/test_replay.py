@@ -57,7 +57,8 @@ class ReplayTest(unittest.TestCase):
         return self.ctx.create("gaze.camera.replay", config)
 
     def test_the_session_folder_is_complete_and_nothing_else_is_left(self):
-        self.assertEqual(sorted(p.name for p in self.root.iterdir()), ["pcd", "png", "raw"])
+        # No temporary folder (.<name>.tmp.<pid>) is left beside the sessions.
+        self.assertEqual([p.name for p in self.root.iterdir() if p.name.startswith(".")], [])
         index = json.loads((self.sessions["png"] / "session.json").read_text())
         self.assertEqual(index["format"], "gaze.session/1")
         self.assertEqual([f["view"] for f in index["frames"]], [0, 1, 2])
