@@ -27,6 +27,9 @@ inline std::string robot_plugin() { return GAZE_ROBOT_SIM_PLUGIN; }
 /// @brief The SDK test plugin: a utility, camera, grasp synthesizer and robot that misbehave on request.
 inline std::string sdk_test_plugin() { return GAZE_SDK_TEST_PLUGIN; }
 
+/// @brief The real replay camera (plugins/camera-replay).
+inline std::string replay_camera_plugin() { return GAZE_CAMERA_REPLAY_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 
