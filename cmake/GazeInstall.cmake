@@ -14,6 +14,7 @@
 #   P/lib/pkgconfig/gaze.pc                                               component devel
 #   P/share/gaze/python/gaze/          the ctypes package (PYTHONPATH)    component python
 #   P/share/gaze/hands/*.json          hand descriptions (gaze.data_path) component python
+#   P/share/gaze/scenes/*.json         example scenes (gaze.scene/1)       component python
 include(CMakePackageConfigHelpers)
 
 set(GAZE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaze CACHE STRING
@@ -74,7 +75,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/gaze
         FILES_MATCHING PATTERN "*.py"
         PATTERN "__pycache__" EXCLUDE)
 # The data files beside it: gaze.data_path("hands/...") finds them from the package's place.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/hands
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/hands ${PROJECT_SOURCE_DIR}/data/scenes
         DESTINATION ${CMAKE_INSTALL_DATADIR}/gaze
         COMPONENT python)
 

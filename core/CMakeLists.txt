@@ -29,7 +29,7 @@ target_compile_definitions(gaze_core PRIVATE
 set_target_properties(gaze_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # Modules add their sources to gaze_core from their own folder (one CMakeLists.txt each).
-foreach(module world views io mapping visibility perception hand objects)
+foreach(module world views io mapping visibility perception hand objects scene)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

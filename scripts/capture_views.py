@@ -60,13 +60,14 @@ def main(argv=None):
     args = parse_args(argv)
     out = Path(args.output or os.path.join("out", "views", args.object))
     out.mkdir(parents=True, exist_ok=True)
-    scene = {"meshes": [{"object": args.object, "seed": args.object_seed}]}
+    scene = {"object": {"id": args.object, "seed": args.object_seed},
+             "camera": {"profile": args.profile}}
     views = gaze.hemisphere_views(centre=(0.0, 0.0, 0.05))[:args.views]
     record = {"object": args.object, "object_seed": args.object_seed, "profile": args.profile,
               "seed": args.seed, "views": []}
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx, \
             gaze.World({"resolution": args.resolution}) as world:
-        camera = ctx.create("gaze.camera.sim", {"profile": args.profile, "scene": scene})
+        camera = ctx.create("gaze.camera.sim", {"scene": scene})
         record["camera_config"] = camera.config
         for i, view in enumerate(views):
             frame = camera.capture(view.pose, seed=args.seed + i)

@@ -43,8 +43,8 @@ def main(argv=None):
     tiles = []
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx:
         for name in PAPER14:
-            camera = ctx.create("gaze.camera.sim", {"profile": "ideal", "scene": {
-                "meshes": [{"object": name, "seed": args.seed}]}})
+            camera = ctx.create("gaze.camera.sim", {"scene": {
+                "object": {"id": name, "seed": args.seed}, "camera": {"profile": "ideal"}}})
             tiles.append(tile(camera.capture(pose)))
             camera.close()
     rows_of_tiles = (len(tiles) + COLUMNS - 1) // COLUMNS

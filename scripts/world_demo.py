@@ -88,8 +88,8 @@ def main(argv=None):
             gaze.World({"resolution": args.resolution,
                         "hand": gaze.data_path(gaze.DEFAULT_HAND)}) as world:
         utility = ctx.create(args.utility)
-        camera = ctx.create("gaze.camera.sim", {"profile": args.profile,
-                                                "scene": {"meshes": [{"object": args.object}]}})
+        camera = ctx.create("gaze.camera.sim", {"scene": {"object": {"id": args.object},
+                                                          "camera": {"profile": args.profile}}})
         record["camera_config"] = camera.config
         record["utility_config"] = utility.config
         record["world_config"] = world.config

@@ -8,7 +8,6 @@ add_library(gaze_camera_sim_core STATIC
   pose_math.cpp
   shapes.cpp
   scene.cpp
-  scene_config.cpp
   depth_renderer.cpp
   noise_model.cpp
   sim_camera.cpp)

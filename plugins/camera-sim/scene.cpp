@@ -5,6 +5,21 @@
 
 namespace gaze::camera_sim {
 
+SceneDescription scene_description(const gaze::Scene &scene) {
+   SceneDescription out;
+   out.table = scene.table;
+   if (scene.object) {
+      SceneMesh object;
+      object.mesh = scene.object->model.mesh;
+      object.pose = scene.object->world_pose;
+      object.transparent = scene.object->model.transparent;
+      object.name = "scene.object";
+      out.meshes.push_back(std::move(object));
+   }
+   out.meshes.insert(out.meshes.end(), scene.meshes.begin(), scene.meshes.end());
+   return out;
+}
+
 TriangleMesh table_mesh(const TableSpec &t) {
    const double hx = 0.5 * t.size_x, hy = 0.5 * t.size_y;
    return box_mesh({t.center_x - hx, t.center_y - hy, -t.thickness}, {t.center_x + hx, t.center_y + hy, 0.0});

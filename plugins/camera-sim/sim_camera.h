@@ -2,6 +2,7 @@
 /// @file sim_camera.h
 /// @brief The simulated Carmine: a DepthRenderer of one scene followed by the noise model.
 
+#include "core/scene/scene.h"
 #include "plugins/camera-sim/depth_renderer.h"
 #include "plugins/camera-sim/noise_model.h"
 
@@ -11,11 +12,19 @@
 
 namespace gaze::camera_sim {
 
+/// @brief The noise parameters of a scene's camera: its profile, dropout and transparent_dropout,
+/// the rest at their defaults.
+NoiseParams noise_params_of(const gaze::SceneCamera &camera);
+
 class SimulatedCamera {
 public:
    /// Builds the scene (throws std::runtime_error from Embree) and checks `noise` and `intrinsics`
    /// (std::invalid_argument).
    SimulatedCamera(const SceneDescription &scene, const NoiseParams &noise, const gaze_intrinsics_t &intrinsics);
+
+   /// The camera of a gaze.scene/1 scene: scene_description(scene), noise_params_of(scene.camera) and
+   /// the scene camera's intrinsics.
+   explicit SimulatedCamera(const gaze::Scene &scene);
 
    const gaze_intrinsics_t &intrinsics() const noexcept { return intrinsics_; }
    const NoiseParams &noise() const noexcept { return noise_.params(); }

@@ -1,15 +1,19 @@
 // gaze.robot.sim: the simulated arm and hand as a robot component (docs/robot-sim.md). execute_grasp
-// runs the MuJoCo lift test of lift_test.h on the configured object; is_reachable is a workspace check:
-// the camera's optical frame within [min_reach, max_reach] of the arm's base and not below min_height.
-#include "core/objects/paper_objects.h"
+// runs the MuJoCo lift test of lift_test.h on the scene's object (gaze.scene/1, core/scene: the scene
+// the simulated camera renders) at its placed pose with the scene's hand; is_reachable is a workspace
+// check: the camera's optical frame within [min_reach, max_reach] of the arm's base, not below min_height.
+#include "core/common/error.h"
+#include "core/scene/scene_file.h"
 #include "plugins/robot-sim/lift_test.h"
 
 #include <gaze/sdk/plugin.hpp>
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -20,12 +24,11 @@ using gaze::sdk::Error;
 const char *const kFeatures[] = {GAZE_FEATURE_DETERMINISTIC, nullptr};
 
 const gaze_param_descriptor_t kParams[] = {
-   {"hand", GAZE_PARAM_STRING, "\"\"", 0.0, 0.0, nullptr,
-    "the gaze.hand/1 file of the hand; empty: the shipped DLR-HIT II-like hand (share/gaze/hands beside an "
-    "installed plugin, else the source tree's data/hands)"},
-   {"object", GAZE_PARAM_STRING, "\"coke\"", 0.0, 0.0, nullptr, "the paper object to grasp (paper_object_ids())"},
-   {"object_pose", GAZE_PARAM_JSON, "{\"position\": [0, 0, 0], \"orientation\": [0, 0, 0, 1]}", 0.0, 0.0, nullptr,
-    "the object frame in the world; its frame on the table top (z = 0) puts it at rest"},
+   {"scene", GAZE_PARAM_JSON, "{\"object\": {\"id\": \"coke\"}}", 0.0, 0.0, nullptr,
+    "a gaze.scene/1 scene (docs/scene.md), inline or the path of a scene file: its \"object\" (required: a paper "
+    "object id or a mesh file, at its pose after the placement) is what grasps lift, its \"hand\" the gaze.hand/1 "
+    "file (absent: the shipped DLR-HIT II-like hand, share/gaze/hands beside an installed plugin, else the source "
+    "tree's data/hands); the camera keys are the camera's"},
    {"base", GAZE_PARAM_JSON, "[0, -0.5, 0]", 0.0, 0.0, nullptr, "the arm's base position in the world, metres"},
    {"min_reach", GAZE_PARAM_NUMBER, "0.2", 0.0, 5.0, nullptr, "closest reachable camera position to the base, metres"},
    {"max_reach", GAZE_PARAM_NUMBER, "0.85", 0.0, 5.0, nullptr, "farthest reachable camera position from the base, metres"},
@@ -48,28 +51,6 @@ Eigen::Vector3d vector_of(const Config &v, const char *key) {
    return out;
 }
 
-gaze_pose_t pose_of(const Config &config) {
-   gaze_pose_t pose{{0, 0, 0}, {0, 0, 0, 1}};
-   if (!config.contains("object_pose")) return pose;
-   const Config &v = config["object_pose"];
-   if (!v.is_object()) throw Error(GAZE_ERROR_CONFIG, "config key \"object_pose\": not an object");
-   if (v.contains("position")) {
-      const Eigen::Vector3d p = vector_of(v["position"], "object_pose.position");
-      pose.position = {p.x(), p.y(), p.z()};
-   }
-   if (v.contains("orientation")) {
-      const Config &q = v["orientation"];
-      if (!q.is_array() || q.size() != 4) throw Error(GAZE_ERROR_CONFIG, "config key \"object_pose.orientation\": not [x, y, z, w]");
-      for (int i = 0; i < 4; ++i)
-         if (!q[i].is_number()) throw Error(GAZE_ERROR_CONFIG, "config key \"object_pose.orientation\": not [x, y, z, w]");
-      pose.orientation = {q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>()};
-      const double n = std::sqrt(pose.orientation.x * pose.orientation.x + pose.orientation.y * pose.orientation.y +
-                                 pose.orientation.z * pose.orientation.z + pose.orientation.w * pose.orientation.w);
-      if (std::abs(n - 1.0) > 1e-3) throw Error(GAZE_ERROR_CONFIG, "config key \"object_pose.orientation\": not a unit quaternion");
-   }
-   return pose;
-}
-
 /// The shipped hand: P/share/gaze/hands/ when this plugin is installed as P/lib/gaze/plugins/x.so,
 /// else the file of the source tree it was built from.
 std::string shipped_hand() {
@@ -84,22 +65,28 @@ std::string shipped_hand() {
    return GAZE_ROBOT_SIM_HAND_FILE;
 }
 
-gaze::HandModel hand_of(const Config &config) {
-   std::string path = config.contains("hand") && config["hand"].is_string() ? config["hand"].get<std::string>() : "";
-   if (path.empty()) path = shipped_hand();
+/// The scene of the config; the robot needs its object.
+gaze::Scene scene_of(const Config &config) {
+   static const char *const kKeys[] = {"scene", "base", "min_reach", "max_reach", "min_height"};
+   for (const auto &item : config.items())
+      if (std::find(std::begin(kKeys), std::end(kKeys), item.key()) == std::end(kKeys))
+         throw Error(GAZE_ERROR_CONFIG, "config key \"" + item.key() + "\": unknown key (known keys: scene, base, "
+                                        "min_reach, max_reach, min_height; the object and the hand are keys of the scene)");
    try {
-      return gaze::HandModel::load(path);
-   } catch (const std::exception &e) {
-      throw Error(GAZE_ERROR_CONFIG, std::string("config key \"hand\": ") + e.what());
+      gaze::Scene scene = gaze::scene_from_config(config.contains("scene") ? config["scene"] : Config::parse(kParams[0].default_json));
+      if (!scene.object) gaze::fail(GAZE_ERROR_CONFIG, "scene.object: missing: the robot needs the object to grasp");
+      return scene;
+   } catch (const gaze::Error &e) {
+      throw Error(GAZE_ERROR_CONFIG, std::string("config key \"scene\": ") + e.what());
    }
 }
 
-gaze::ObjectModel object_of(const Config &config) {
-   const std::string id = config.contains("object") && config["object"].is_string() ? config["object"].get<std::string>() : "coke";
+gaze::HandModel hand_of(const gaze::Scene &scene) {
+   const std::string path = scene.hand.empty() ? shipped_hand() : scene.hand;
    try {
-      return gaze::make_paper_object(id);
+      return gaze::HandModel::load(path);
    } catch (const std::exception &e) {
-      throw Error(GAZE_ERROR_CONFIG, "config key \"object\": " + std::string(e.what()));
+      throw Error(GAZE_ERROR_CONFIG, std::string("config key \"scene\": scene.hand: ") + e.what());
    }
 }
 
@@ -108,7 +95,7 @@ public:
    static const gaze_component_descriptor_t descriptor;
 
    SimulatedRobotComponent(const gaze_host_t *host, const Config &config)
-       : Robot(host), hand_(hand_of(config)), object_(object_of(config)), object_pose_(pose_of(config)),
+       : Robot(host), scene_(scene_of(config)), hand_(hand_of(scene_)),
          base_(config.contains("base") ? vector_of(config["base"], "base") : Eigen::Vector3d(0, -0.5, 0)),
          min_reach_(number_or(config, "min_reach", 0.2)), max_reach_(number_or(config, "max_reach", 0.85)),
          min_height_(number_or(config, "min_height", 0.05)) {
@@ -123,15 +110,14 @@ public:
    }
 
    gaze_grasp_outcome_t execute_grasp(const gaze_grasp_t &grasp, uint64_t) override {
-      const gaze::sim::LiftOutcome outcome = gaze::sim::run_lift_test(hand_, object_, object_pose_, grasp);
+      const gaze::sim::LiftOutcome outcome = gaze::sim::run_lift_test(hand_, scene_.object->model, scene_.object->world_pose, grasp);
       if (outcome.result == GAZE_GRASP_ERROR) throw Error(GAZE_ERROR_FAILED, "execute_grasp: " + outcome.reason);
       return gaze::sim::to_c_outcome(outcome);
    }
 
 private:
+   gaze::Scene scene_;  ///< has an object (scene_of refuses a scene without)
    gaze::HandModel hand_;
-   gaze::ObjectModel object_;
-   gaze_pose_t object_pose_;
    Eigen::Vector3d base_;
    double min_reach_, max_reach_, min_height_;
 };
@@ -142,9 +128,9 @@ const gaze_component_descriptor_t SimulatedRobotComponent::descriptor = {
    "gaze.robot.sim",
    "Simulated arm and hand (MuJoCo lift test)",
    "gaze",
-   "1.0.0",
-   "Executes a grasp as the MuJoCo 2.2.2 lift test of SIMULATION.md on a configured paper object; reachability "
-   "is a spherical-shell workspace around the arm's base above a minimum height.",
+   "1.1.0",
+   "Executes a grasp as the MuJoCo 2.2.2 lift test of SIMULATION.md on the object of a gaze.scene/1 scene at its "
+   "placed pose; reachability is a spherical-shell workspace around the arm's base above a minimum height.",
    kFeatures,
    kParams,
    sizeof kParams / sizeof kParams[0],

@@ -13,7 +13,7 @@ target_compile_definitions(gaze_core_tests PRIVATE
   GAZE_TEST_SDK_PLUGIN="$<TARGET_FILE:gaze_test_sdk_plugin>")
 add_dependencies(gaze_core_tests gaze_utility_random gaze_test_sdk_plugin)
 # Modules add their tests to gaze_core_tests from tests/core/<module>/CMakeLists.txt.
-foreach(module world views io mapping visibility perception hand objects)
+foreach(module world views io mapping visibility perception hand objects scene)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

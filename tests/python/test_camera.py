@@ -21,9 +21,9 @@ class CameraTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.ctx = gaze.Context(load_default=False, plugins=plugin_dir())
-        scene = {"meshes": [{"object": "mug1"}]}
+        scene = {"object": {"id": "mug1"}}
         cls.camera = cls.ctx.create("gaze.camera.sim", {"scene": scene})
-        cls.ideal = cls.ctx.create("gaze.camera.sim", {"scene": scene, "profile": "ideal"})
+        cls.ideal = cls.ctx.create("gaze.camera.sim", {"scene": dict(scene, camera={"profile": "ideal"})})
         cls.pose = gaze.look_at(EYE, TARGET)
 
     @classmethod
@@ -71,8 +71,17 @@ class CameraTest(unittest.TestCase):
 
     def test_unknown_object_is_a_config_error(self):
         with self.assertRaises(gaze.ConfigError) as e:
-            self.ctx.create("gaze.camera.sim", {"scene": {"meshes": [{"object": "teapot"}]}})
-        self.assertIn("scene.meshes[0].object", str(e.exception))
+            self.ctx.create("gaze.camera.sim", {"scene": {"object": {"id": "teapot"}}})
+        self.assertIn("scene.object.id", str(e.exception))
+
+    def test_a_scene_file_is_a_scene(self):
+        scene_file = os.path.join(REPO, "data", "scenes", "mug1_on_table.json")
+        with self.ctx.create("gaze.camera.sim", {"scene": scene_file}) as camera:
+            frame = camera.capture(self.pose, seed=0)
+            self.assertGreater(frame.valid_pixels(), 200000)
+        with self.assertRaises(gaze.ConfigError) as e:
+            self.ctx.create("gaze.camera.sim", {"scene": os.path.join(REPO, "no_such_scene.json")})
+        self.assertIn("no_such_scene.json", str(e.exception))
 
 
 class CaptureViewsScriptTest(unittest.TestCase):

@@ -2,7 +2,7 @@
 or a point cloud.
 
     with gaze.Context() as ctx:
-        camera = ctx.create("gaze.camera.sim", {"scene": {"meshes": [{"object": "mug1"}]}})
+        camera = ctx.create("gaze.camera.sim", {"scene": {"object": {"id": "mug1"}}})
         frame = camera.capture(gaze.look_at((0.5, 0, 0.4), (0, 0, 0.05)), seed=1)
         print(frame.width, frame.height, frame.valid_pixels())
         world.integrate_frame(frame)

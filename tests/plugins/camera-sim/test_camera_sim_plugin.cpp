@@ -46,7 +46,7 @@ struct CopyingSink {
 };
 
 /// A wall 1 m in front of the world origin's camera, as the scene config.
-const char *const kWallConfig = R"({"profile": "%s", "scene": {"table": {"enabled": false}, "meshes": [
+const char *const kWallConfig = R"({"scene": {"camera": {"profile": "%s"}, "table": {"enabled": false}, "meshes": [
    {"vertices": [-3,-3,1, 3,-3,1, 3,3,1, -3,3,1], "triangles": [0,2,1, 0,3,2]}]}})";
 
 std::string wall_config(const char *profile) {
@@ -88,9 +88,8 @@ TEST_F(CameraSimPlugin, DescribesItselfAsADeterministicCameraWithItsParams) {
    const nlohmann::json params = nlohmann::json::parse(record->params_json);
    std::vector<std::string> names;
    for (const auto &p : params) names.push_back(p["name"]);
-   EXPECT_EQ(names, (std::vector<std::string>{"profile", "dropout", "transparent_dropout", "scene"}));
-   EXPECT_EQ(params[0]["default"], "nguyen2012");
-   EXPECT_EQ(params[1]["max"], 0.2);
+   EXPECT_EQ(names, (std::vector<std::string>{"scene"}));  // profile, dropout and intrinsics are the scene's
+   EXPECT_EQ(params[0]["default"], nlohmann::json::object());
 }
 
 TEST_F(CameraSimPlugin, CapturesOneFrameThroughTheCameraInterface) {
@@ -183,9 +182,14 @@ TEST_F(CameraSimPlugin, BadConfigsAreRefusedNamingTheKey) {
       std::vector<const char *> fragments;
    };
    const std::vector<Case> cases = {
-      {R"({"profile": "kinect"})", {"profile"}},
-      {R"({"dropout": 0.5})", {"dropout"}},
-      {R"({"transparent_dropout": -0.1})", {"transparent_dropout"}},
+      {R"({"profile": "ideal"})", {"profile", "unknown"}},  // a key of the scene's camera now
+      {R"({"scene": {"camera": {"profile": "kinect"}}})", {"scene.camera.profile"}},
+      {R"({"scene": {"camera": {"dropout": 0.5}}})", {"scene.camera.dropout"}},
+      {R"({"scene": {"camera": {"transparent_dropout": -0.1}}})", {"scene.camera.transparent_dropout"}},
+      {R"({"scene": {"camera": {"intrinsics": {"fx": 0}}}})", {"scene.camera.intrinsics.fx", "positive"}},
+      {R"({"scene": {"camera": {"intrinsics": {"width": 0}}}})", {"scene.camera.intrinsics.width"}},
+      {R"({"scene": {"object": {"id": "teapot"}}})", {"scene.object.id", "mug1"}},
+      {R"({"scene": "/nonexistent/gaze/scene.json"})", {"/nonexistent/gaze/scene.json", "no such scene file"}},
       {R"({"scene": [1]})", {"scene", "object"}},
       {R"({"scene": {"meshes": [{"vertices": [0,0,0, 1,0,0, 0,1,0], "triangles": [0,1,2], "colour": 1}]}})",
        {"scene.meshes[0].colour", "unknown key"}},
@@ -223,7 +227,7 @@ TEST_F(CameraSimPlugin, LoadsObjFilesAndSeesThemOnTheTable) {
       for (size_t i = 0; i < cube.triangles.size(); i += 3)
          obj << "f " << cube.triangles[i] + 1 << " " << cube.triangles[i + 1] + 1 << " " << cube.triangles[i + 2] + 1 << "\n";
    }
-   nlohmann::json config = {{"profile", "ideal"}, {"scene", {{"meshes", {{{"mesh", path.string()}}}}}}};
+   nlohmann::json config = {{"scene", {{"camera", {{"profile", "ideal"}}}, {"meshes", {{{"mesh", path.string()}}}}}}};
    const auto instance = create(config.dump());
    CopyingSink sink;
    const gaze_pose_t down = {{0, 0, 0.6}, {1, 0, 0, 0}};
@@ -231,6 +235,26 @@ TEST_F(CameraSimPlugin, LoadsObjFilesAndSeesThemOnTheTable) {
    EXPECT_NEAR(sink.depth[240 * 640 + 320], 0.5, 1e-5);   // the cube's top
    EXPECT_NEAR(sink.depth[240 * 640 + 600], 0.6, 1e-5);   // the table top beside it
    std::filesystem::remove(path);
+}
+
+TEST_F(CameraSimPlugin, TakesItsIntrinsicsFromTheScene) {
+   // Half the Carmine's resolution with a longer range: the frame follows, and the wall at 1 m is
+   // still exact through the new projection.
+   const auto instance = create(R"({"scene": {"camera": {"profile": "ideal", "intrinsics": {"width": 320, "height": 240,
+      "fx": 291.5, "fy": 289.5, "cx": 159.5, "cy": 119.5, "max_range": 3.0}}, "table": {"enabled": false},
+      "meshes": [{"vertices": [-3,-3,2, 3,-3,2, 3,3,2, -3,3,2], "triangles": [0,2,1, 0,3,2]}]}})");
+   gaze_intrinsics_t k{};
+   ASSERT_EQ(camera(*instance).get_intrinsics(&instance->component(), &k, nullptr), GAZE_OK);
+   EXPECT_EQ(k.width, 320u);
+   EXPECT_EQ(k.height, 240u);
+   EXPECT_EQ(k.fx, 291.5);
+   EXPECT_EQ(k.max_range, 3.0);
+   CopyingSink sink;
+   ASSERT_EQ(capture(*instance, origin_, 1, sink), GAZE_OK);
+   EXPECT_EQ(sink.last.intrinsics.width, 320u);
+   EXPECT_EQ(sink.last.row_stride, 320u * sizeof(float));
+   ASSERT_EQ(sink.depth.size(), 320u * 240u);
+   for (float z : sink.depth) ASSERT_NEAR(z, 2.0, 1e-5);  // beyond the Carmine's 1.4 m, within this camera's 3 m
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace gaze {
 namespace {
@@ -41,7 +42,7 @@ TEST_F(RobotSimPlugin, ReachabilityIsTheWorkspaceShellAroundTheBase) {
 }
 
 TEST_F(RobotSimPlugin, ExecutesTheCokePowerGraspAsALiftTest) {
-   const auto instance = host_.create("gaze.robot.sim", R"({"object": "coke"})");
+   const auto instance = host_.create("gaze.robot.sim", R"({"scene": {"object": {"id": "coke"}}})");
    sim::SideGrasp g;
    sim::make_side_grasp(hand_, sim::SideGraspParams{}, g);
    gaze_grasp_outcome_t outcome{};
@@ -65,8 +66,37 @@ TEST_F(RobotSimPlugin, ABadGraspIsAnErrorStatusWithAMessage) {
    EXPECT_NE(std::string(buffer).find("joints"), std::string::npos) << buffer;
 }
 
-TEST_F(RobotSimPlugin, AnUnknownObjectIsRefused) {
-   EXPECT_ANY_THROW(host_.create("gaze.robot.sim", R"({"object": "no_such_object"})"));
+TEST_F(RobotSimPlugin, BadScenesAreRefusedNamingTheKey) {
+   struct Case {
+      const char *config;
+      std::vector<const char *> fragments;
+   };
+   const std::vector<Case> cases = {
+      {R"({"scene": {"object": {"id": "no_such_object"}}})", {"scene.object.id", "coke"}},
+      {R"({"scene": {"table": {}}})", {"scene.object", "missing"}},
+      {R"({"scene": {"object": {"id": "coke"}, "hand": "/nonexistent/gaze/hand.json"}})", {"scene.hand", "no such file"}},
+      {R"({"scene": {"object": {"id": "coke", "pose": {"position": [0, null, 0]}}}})", {"scene.object.pose.position[1]", "null"}},
+      {R"({"scene": "/nonexistent/gaze/scene.json"})", {"/nonexistent/gaze/scene.json", "no such scene file"}},
+      {R"({"object": "coke"})", {"object", "unknown"}},  // the object is the scene's now
+   };
+   for (const Case &c : cases) {
+      SCOPED_TRACE(c.config);
+      try {
+         host_.create("gaze.robot.sim", c.config);
+         ADD_FAILURE() << "accepted";
+      } catch (const Error &e) {
+         EXPECT_EQ(e.status(), GAZE_ERROR_CONFIG) << e.what();
+         for (const char *fragment : c.fragments) EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      }
+   }
+   // A hand file that is there but not a hand: the robot's own parser names it.
+   try {
+      host_.create("gaze.robot.sim", (R"({"scene": {"object": {"id": "coke"}, "hand": ")" + std::string(GAZE_TEST_SCENE_DIR) +
+                                      R"(/mug1_on_table.json"}})").c_str());
+      ADD_FAILURE() << "accepted a scene file as a hand";
+   } catch (const Error &e) {
+      EXPECT_NE(std::string(e.what()).find("scene.hand: "), std::string::npos) << e.what();
+   }
 }
 
 } // namespace
