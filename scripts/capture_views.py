@@ -49,13 +49,13 @@ def main(argv=None):
     args = parse_args(argv)
     out = Path(args.output or os.path.join("out", "views", args.object))
     out.mkdir(parents=True, exist_ok=True)
-    scene = object_scene(args.object, args.object_seed)
+    scene = object_scene(args.object, args.object_seed, args.profile)
     views = candidate_views(gaze, args.views)
     record = {"object": args.object, "object_seed": args.object_seed, "profile": args.profile,
               "seed": args.seed, "views": []}
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx, \
             gaze.World({"resolution": args.resolution}) as world:
-        camera = ctx.create("gaze.camera.sim", {"profile": args.profile, "scene": scene})
+        camera = ctx.create("gaze.camera.sim", {"scene": scene})
         record["camera_config"] = camera.config
         for i, view in enumerate(views):
             frame = camera.capture(view.pose, seed=args.seed + i)

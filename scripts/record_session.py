@@ -154,11 +154,11 @@ def replace_folder(tmp, out, overwrite):
 
 def record(args, tmp):
     """Captures the views into the folder `tmp`; returns the session index."""
-    scene = object_scene(args.object, args.object_seed)
+    scene = object_scene(args.object, args.object_seed, args.profile)
     views = candidate_views(gaze, args.views)
     frames = []
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx:
-        camera = ctx.create("gaze.camera.sim", {"profile": args.profile, "scene": scene})
+        camera = ctx.create("gaze.camera.sim", {"scene": scene})
         intrinsics = camera.intrinsics()
         for i, view in enumerate(views):
             seed = args.seed + i

@@ -65,7 +65,7 @@ def main(argv=None):
     hand = args.hand or gaze.data_path(gaze.DEFAULT_HAND)
     grasp = side_power_grasp(hand, axis_xy=(0.0, args.offset))
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx:
-        robot = ctx.create("gaze.robot.sim", {"object": args.object, "hand": hand})
+        robot = ctx.create("gaze.robot.sim", {"scene": {"object": {"id": args.object}, "hand": hand}})
         outcome = robot.execute(grasp)
     if args.json:
         print(json.dumps(outcome.__dict__, indent=2))

@@ -10,9 +10,10 @@ PAPER14 = ("bowl_small", "bucket", "chopsticks", "coke", "cup1", "dustpan", "gla
 VIEW_CENTRE = (0.0, 0.0, 0.05)
 
 
-def object_scene(name, seed=0):
-    """The gaze.camera.sim scene config of one paper object on the default table."""
-    return {"meshes": [{"object": name, "seed": seed}]}
+def object_scene(name, seed=0, profile="nguyen2012"):
+    """The gaze.scene/1 scene (docs/scene.md) of one paper object on the default table, seen by the
+    camera with noise `profile`; gaze.camera.sim and gaze.robot.sim both take it as "scene"."""
+    return {"object": {"id": name, "seed": seed}, "camera": {"profile": profile}}
 
 
 def candidate_views(gaze, count=34):

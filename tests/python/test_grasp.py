@@ -106,7 +106,8 @@ class SimulatedRobotTest(unittest.TestCase):
     def setUpClass(cls):
         cls.ctx = gaze.Context(load_default=False, plugins=plugin_dir())
         cls.hand = gaze.data_path(gaze.DEFAULT_HAND)
-        cls.robot = cls.ctx.create("gaze.robot.sim", {"object": "coke", "hand": cls.hand})
+        cls.robot = cls.ctx.create("gaze.robot.sim",
+                                   {"scene": {"object": {"id": "coke"}, "hand": cls.hand}})
 
     @classmethod
     def tearDownClass(cls):
