@@ -109,8 +109,9 @@ def antipodal_pairs(points, normals, rng):
             if not MIN_WIDTH <= width <= MAX_WIDTH:
                 continue
             axis = [c / width for c in line]
-            # Outward normals of an antipodal pair point away from each other along the line.
-            ci, cj = -dot(normals[i], axis), dot(normals[j], axis)
+            # Normals are taken as unoriented (Γ's are oriented toward one sensor, which may face
+            # the far side): each must lie along the line between the points, either way.
+            ci, cj = abs(dot(normals[i], axis)), abs(dot(normals[j], axis))
             if ci < cos_max or cj < cos_max:
                 continue
             score = math.log(ci) + math.log(cj) - 2.0 * abs(width - 0.06)
@@ -122,6 +123,9 @@ def antipodal_pairs(points, normals, rng):
 def grasp_for(pi, pj, ni, nj, score, sensor_origin, hand):
     centre = [(pi[k] + pj[k]) / 2 for k in range(3)]
     axis = unit(sub(pj, pi))
+    # Contact normals point toward the finger: out of the object, away from the other contact.
+    ni = unit(ni) if dot(ni, axis) < 0 else unit([-c for c in ni])
+    nj = unit(nj) if dot(nj, axis) > 0 else unit([-c for c in nj])
     if abs(axis[2]) < 0.5:
         grasp_type = "top-pinch"
         x = unit([axis[0], axis[1], 0.0])
@@ -146,10 +150,10 @@ def grasp_for(pi, pj, ni, nj, score, sensor_origin, hand):
         "quality": None,
         "clearance": None,
         "contacts": [
-            {"position": pi, "normal": unit(ni), "link": hand.thumb, "weight": 0.5},
-            {"position": pj, "normal": unit(nj), "link": hand.index, "weight": 0.5},
+            {"position": pi, "normal": ni, "link": hand.thumb, "weight": 0.5},
+            {"position": pj, "normal": nj, "link": hand.index, "weight": 0.5},
         ],
-        "link_normals": [unit([-c for c in ni]), unit([-c for c in nj])],
+        "link_normals": [[-c for c in ni], [-c for c in nj]],
     }
 
 
