@@ -140,9 +140,13 @@ std::string check_utility_deterministic(const std::string &path) {
 std::string check_reentrant_threads(const std::string &path) {
    HostedPlugin plugin(path);
    const auto utilities = utilities_of(plugin, GAZE_FEATURE_REENTRANT);
-   const std::vector<ViewSet> sets = scored_sets();
+   // Overlap is what is checked, not volume: sets of up to 34 views, so a utility that really works
+   // (ray casting a populated validation world) finishes well within the check's time limit.
+   std::vector<ViewSet> sets;
+   for (ViewSet &set : scored_sets())
+      if (set.views.size() <= 34) sets.push_back(std::move(set));
    constexpr int kThreads = 4;
-   constexpr int kRounds = 8;
+   constexpr int kRounds = 3;
    bool all_deterministic = true;
    for (const ComponentRecord *record : utilities) {
       const bool deterministic = has_feature(*record->descriptor, GAZE_FEATURE_DETERMINISTIC);

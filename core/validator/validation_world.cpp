@@ -43,6 +43,10 @@ World *build() {
    config.workspace_min = {-0.25, -0.25, -0.02};
    config.workspace_max = {0.25, 0.25, 0.35};
    config.perception.voxel_size = 0.01;
+   // At 1 cm merge voxels the default cluster tolerance (one voxel) splits the can into fragments
+   // below cluster.min_size and Γ stays empty: join diagonal neighbours and accept the small can.
+   config.perception.cluster.tolerance = 0.025;
+   config.perception.cluster.min_size = 10;
    config.hand = validation_hand();
    auto *world = new World(config);
    for (const gaze_vec3_t &eye : {gaze_vec3_t{0.45, 0.0, 0.25}, gaze_vec3_t{-0.2, 0.4, 0.3}}) {

@@ -30,6 +30,9 @@ inline std::string sdk_test_plugin() { return GAZE_SDK_TEST_PLUGIN; }
 /// @brief The real replay camera (plugins/camera-replay).
 inline std::string replay_camera_plugin() { return GAZE_CAMERA_REPLAY_PLUGIN; }
 
+/// @brief The external-planner adapter (its default command runs the shipped example planner).
+inline std::string grasp_external_plugin() { return GAZE_GRASP_EXTERNAL_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

@@ -122,6 +122,13 @@ TEST(Validator, RealSimulatedRobotPassesItsExecuteCheck) {
    EXPECT_NE(status.find("waypoint 1 has 16 joints"), std::string::npos) << status;
 }
 
+TEST(Validator, RealExternalPlannerAdapterPlansGraspsOnTheValidationCan) {
+   expect_clean(grasp_external_plugin());
+   const std::string status = check_status(grasp_external_plugin(), "grasp-synthesizer-plan");
+   // Γ of the validation world is not empty: the example planner finds grasps on it.
+   EXPECT_TRUE(std::regex_search(status, std::regex(R"(^passed: .*gaze\.grasp\.external [1-9][0-9]* grasps)"))) << status;
+}
+
 TEST(Validator, CatchesARobotThatLiftsAir) {
    const std::string status = check_status(sdk_test_plugin(), "robot-execute");
    EXPECT_EQ(status.rfind("failed: gaze.test.sdk-robot: a hand closing on air", 0), 0u) << status;
