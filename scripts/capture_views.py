@@ -6,7 +6,8 @@ object cloud.
     python3 scripts/capture_views.py --object mug1              # out/views/mug1/
     python3 scripts/capture_views.py --object glass2 --profile ideal --views 8
 
-Writes depth_<view>.png (8-bit grey, near = bright, invalid = black) of the first view, object.ply
+Writes depth_<view>.png (8-bit grey, near = bright, invalid = black) of the first view, cloud.png (Γ
+seen from above and aside, shaded by its normals), object.ply
 (the merged cloud Γ with normals: MeshLab, CloudCompare), map.bt (octovis) and views.json (per view:
 pose, valid pixels, what integration did), each file whole or not at all.
 """
@@ -68,11 +69,13 @@ def main(argv=None):
                                     "position": list(view.position),
                                     "orientation": list(view.pose.orientation),
                                     "valid_pixels": valid, "integration": report})
+        cloud = world.object_cloud()
+        atomic_write(out / "cloud.png", pictures.png_grey(480, 480, pictures.cloud_rows(cloud.points, cloud.normals)))
         world.save(str(out / "object.ply"))
         world.save(str(out / "map.bt"))
         record["object_points"] = world.info().object_point_count
     atomic_write(out / "views.json", (json.dumps(record, indent=2, sort_keys=True) + "\n").encode())
-    print("wrote %s: depth_%02d.png, object.ply (%d points), map.bt, views.json"
+    print("wrote %s: depth_%02d.png, cloud.png, object.ply (%d points), map.bt, views.json"
           % (out, views[0].index, record["object_points"]))
     return 0
 

@@ -42,3 +42,47 @@ def depth_rows(depth, width, height, near=None, far=None):
         rows.append([0 if not z > 0.0 else max(1, min(255, int(round(255 - 215 * (z - near) / span))))
                      for z in row])
     return rows
+
+
+def cloud_rows(points, normals=None, width=480, height=480, azimuth=-0.6, elevation=0.5, margin=0.08,
+               splat=3):
+    """Rows of grey values for a point cloud (flat x y z) seen orthographically from a direction
+    `azimuth` / `elevation` radians (z up): a z-buffer of `splat` x `splat` pixel splats, shaded by the angle between
+    each normal and the view (flat grey where a normal is NaN), far points dimmer; background black."""
+    import math
+    count = len(points) // 3
+    if count == 0:
+        return [[0] * width for _ in range(height)]
+    ca, sa, ce, se = math.cos(azimuth), math.sin(azimuth), math.cos(elevation), math.sin(elevation)
+    toward_viewer = (ca * ce, sa * ce, se)       # unit vector from the object to the viewer
+    right = (-sa, ca, 0.0)
+    up = (-ca * se, -sa * se, ce)
+    us, vs, ds = [], [], []
+    for i in range(count):
+        p = points[3 * i:3 * i + 3]
+        us.append(sum(a * b for a, b in zip(p, right)))
+        vs.append(sum(a * b for a, b in zip(p, up)))
+        ds.append(sum(a * b for a, b in zip(p, toward_viewer)))
+    span = max(max(us) - min(us), max(vs) - min(vs), 1e-6)
+    scale = (1.0 - 2 * margin) * min(width, height) / span
+    cu, cv = (max(us) + min(us)) / 2, (max(vs) + min(vs)) / 2
+    near, far = max(ds), min(ds)
+    depth_span = max(near - far, 1e-6)
+    zbuffer = [[-math.inf] * width for _ in range(height)]
+    rows = [[0] * width for _ in range(height)]
+    for i in range(count):
+        col0 = int(round(width / 2 + (us[i] - cu) * scale)) - splat // 2
+        row0 = int(round(height / 2 - (vs[i] - cv) * scale)) - splat // 2
+        shade = 0.6
+        if normals is not None:
+            n = normals[3 * i:3 * i + 3]
+            if all(math.isfinite(v) for v in n):
+                shade = 0.25 + 0.75 * abs(sum(a * b for a, b in zip(n, toward_viewer)))
+        fade = 0.55 + 0.45 * (ds[i] - far) / depth_span
+        grey = max(1, min(255, int(round(255 * shade * fade))))
+        for row in range(max(0, row0), min(height, row0 + splat)):
+            for col in range(max(0, col0), min(width, col0 + splat)):
+                if ds[i] > zbuffer[row][col]:
+                    zbuffer[row][col] = ds[i]
+                    rows[row][col] = grey
+    return rows

@@ -271,6 +271,14 @@ GAZE_API gaze_status_t gaze_world_info(const gaze_world_t *world, gaze_world_inf
    });
 }
 
+GAZE_API gaze_status_t gaze_world_object_cloud(const gaze_world_t *world, gaze_cloud_t *cloud) {
+   return guarded([&] {
+      require(world, "world");
+      require(cloud, "cloud");
+      *cloud = world->world->object_cloud().as_cloud();
+   });
+}
+
 GAZE_API gaze_status_t gaze_world_visible_set(const gaze_world_t *world, const gaze_visibility_query_t *query,
                                               gaze_visibility_summary_t *summaries) {
    return guarded([&] {

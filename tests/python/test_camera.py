@@ -9,6 +9,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import zlib
 from pathlib import Path
 
 import gaze
@@ -94,6 +95,12 @@ class CaptureViewsScriptTest(unittest.TestCase):
             self.assertEqual(result.returncode, 0, result.stderr)
             png = Path(tmp, "depth_00.png").read_bytes()
             self.assertEqual(png[:8], b"\x89PNG\r\n\x1a\n")
+            cloud_png = Path(tmp, "cloud.png").read_bytes()
+            self.assertEqual(cloud_png[:8], b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(int.from_bytes(cloud_png[16:20], "big"), 480)
+            # Γ is drawn: the picture holds lit pixels, not only background.
+            rows = zlib.decompress(cloud_png[cloud_png.index(b"IDAT") + 4:])
+            self.assertGreater(sum(1 for b in rows if b > 1), 2000)
             record = json.loads(Path(tmp, "views.json").read_text())
             self.assertEqual(len(record["views"]), 3)
             self.assertGreater(record["object_points"], 100)

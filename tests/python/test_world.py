@@ -68,6 +68,27 @@ class WorldSceneTest(unittest.TestCase):
         self.assertLess(lo[2], HEIGHT / 2)
         self.assertGreater(hi[2], HEIGHT / 2)
 
+    def test_object_cloud(self):
+        cloud = self.world.object_cloud()
+        count = self.world.info().object_point_count
+        self.assertGreater(count, 100)
+        self.assertEqual(len(cloud), count)
+        self.assertEqual((len(cloud.normals), len(cloud.curvatures)), (3 * count, 5 * count))
+        for got, want in zip(cloud.sensor_origin, SENSOR):
+            self.assertAlmostEqual(got, want, places=6)
+        for i in range(0, count, 97):
+            x, y, z = cloud.points[3 * i:3 * i + 3]
+            self.assertAlmostEqual(math.hypot(x, y), RADIUS, delta=0.004)   # on the cylinder
+            self.assertLessEqual(z, HEIGHT + 0.004)
+            n = cloud.normals[3 * i:3 * i + 3]
+            if all(math.isfinite(v) for v in n):
+                self.assertAlmostEqual(math.sqrt(sum(v * v for v in n)), 1.0, places=4)
+                # oriented toward the sensor
+                self.assertGreater(sum(a * (b - c) for a, b, c in zip(n, SENSOR, (x, y, z))), 0.0)
+            k1, k2 = cloud.curvatures[5 * i:5 * i + 2]
+            if math.isfinite(k1):
+                self.assertGreaterEqual(k1, k2)
+
     def test_visible_sets(self):
         views = gaze.hemisphere_views()
         self.assertEqual(len(views), 34)

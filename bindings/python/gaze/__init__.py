@@ -21,7 +21,7 @@ from .geometry import Pose, View, hemisphere_views, look_at
 from .camera import Camera, CloudFrame, DepthFrame
 from .hand import (DEFAULT_HAND, CollisionEstimate, Contact, HandInfo, Primitive, SweptVoxel,
                    Waypoint, data_path)
-from .world import VisibilitySummary, World, WorldInfo
+from .world import ObjectCloud, VisibilitySummary, World, WorldInfo
 from .objects import ObjectModel, paper_object_ids
 from .grasp import GRASP_RESULTS, Grasp, GraspOutcome, GraspSynthesizer, Robot
 from ._types import gaze_intrinsics_t as Intrinsics
@@ -58,7 +58,7 @@ def load_library():
 __all__ = [
     "ABI_VERSION", "abi_version", "library_version", "library_path", "load_library",
     "Context", "Component", "Utility", "ComponentDescriptor", "LogSeverity",
-    "World", "WorldInfo", "VisibilitySummary", "Camera", "DepthFrame", "CloudFrame",
+    "World", "WorldInfo", "VisibilitySummary", "ObjectCloud", "Camera", "DepthFrame", "CloudFrame",
     "Robot", "GraspSynthesizer", "GraspOutcome", "GRASP_RESULTS", "ObjectModel", "paper_object_ids",
     "HandInfo", "Primitive", "Waypoint", "Contact", "CollisionEstimate", "SweptVoxel",
     "data_path", "DEFAULT_HAND",

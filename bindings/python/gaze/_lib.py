@@ -85,6 +85,8 @@ FUNCTIONS = [
     ("gaze_world_last_report", [T.gaze_world_p], c_char_p, None),
     ("gaze_world_info", [T.gaze_world_p, POINTER(T.gaze_world_info_t)],
      T.gaze_status_t, _check_status),
+    ("gaze_world_object_cloud", [T.gaze_world_p, POINTER(T.gaze_cloud_t)],
+     T.gaze_status_t, _check_status),
     ("gaze_world_visible_set",
      [T.gaze_world_p, POINTER(T.gaze_visibility_query_t), POINTER(T.gaze_visibility_summary_t)],
      T.gaze_status_t, _check_status),

@@ -87,6 +87,19 @@ class WorldInfo:
 
 
 @dataclass(frozen=True)
+class ObjectCloud:
+    """Γ as World.object_cloud() copies it: flat float32 arrays, one entry (3 or 5 floats) a point."""
+
+    points: array
+    normals: array
+    curvatures: array
+    sensor_origin: tuple
+
+    def __len__(self):
+        return len(self.points) // 3
+
+
+@dataclass(frozen=True)
 class VisibilitySummary:
     """The sums of one view's visible set (gaze_visibility_summary_t) and u2 = Σ I / D."""
 
@@ -325,6 +338,30 @@ class World:
             clamp_min=info.clamp_min,
             clamp_max=info.clamp_max,
             occupancy_threshold=info.occupancy_threshold)
+
+    def object_cloud(self):
+        """Γ, copied: an ObjectCloud with `points`, `normals` (x y z each, array('f'); normals
+        oriented toward each point's sensor, NaN where undefined), `curvatures` (k1 k2 dx dy dz per
+        point) and `sensor_origin`. It has `points` and `normals` as GraspSynthesizer.plan(cloud=)
+        takes them."""
+        cloud = T.gaze_cloud_t()
+        self._lib.gaze_world_object_cloud(self._handle(), byref(cloud))
+        count = int(cloud.count)
+        stride = int(cloud.stride) // 4 if cloud.stride else 3
+
+        def take(pointer, width):
+            if count == 0 or not pointer:
+                return array("f")
+            block = array("f", bytes(4 * stride * count))
+            ctypes.memmove(block.buffer_info()[0], pointer, 4 * stride * count)
+            out = array("f", bytes(4 * width * count))
+            for k in range(width):
+                out[k::width] = block[k::stride][:count]
+            return out
+
+        return ObjectCloud(points=take(cloud.positions, 3), normals=take(cloud.normals, 3),
+                           curvatures=take(cloud.curvatures, 5),
+                           sensor_origin=_tuple3(cloud.sensor_origin))
 
     # -- integration ---------------------------------------------------------------------------
     def integrate_cloud(self, points, sensor_origin):

@@ -157,6 +157,11 @@ GAZE_API const char *gaze_world_last_report(const gaze_world_t *world);
 /** Fills `*info`. */
 GAZE_API gaze_status_t gaze_world_info(const gaze_world_t *world, gaze_world_info_t *info);
 
+/** Lends Γ, the object cloud: positions, normals (oriented toward the sensor of each point's view;
+ *  NaN where undefined) and curvatures (k1 k2 then the k1 direction), one stride for all three, and
+ *  the sensor origin of the last view. Valid until the world next changes or is destroyed. */
+GAZE_API gaze_status_t gaze_world_object_cloud(const gaze_world_t *world, gaze_cloud_t *cloud);
+
 /** For each of `query->view_count` views, the visible set of the query's region under SPEC.md's rule
  *  and its sums (D, class counts, Σ H, Σ I: u₂ = information_sum / D) into `summaries`
  *  (caller-owned, view_count entries). */
