@@ -54,12 +54,15 @@ double guarded_objective(unsigned n, const double *x, double *gradient, void *da
       f = (*g.objective)(g.scratch);
    } catch (const std::exception &e) {
       g.threw = true;
-      g.exception_message = e.what();
+      try {
+         g.exception_message = e.what();
+      } catch (...) {  // no memory for the message: the status still says what happened
+      }
       nlopt_force_stop(g.opt);
       return kStopValue;
    } catch (...) {
       g.threw = true;
-      g.exception_message = "an exception not derived from std::exception";
+      g.exception_message.clear();  // minimise() names it: no allocation in the callback
       nlopt_force_stop(g.opt);
       return kStopValue;
    }
@@ -183,6 +186,10 @@ MinimiseResult minimise(const Objective &objective, const std::vector<double> &x
    guard.objective = &objective;
    guard.opt = opt.get();
    guard.options = &options;
+   // The callback is noexcept: its copies of x reuse this capacity and never allocate.
+   guard.scratch.reserve(n);
+   guard.best_x.reserve(n);
+   guard.non_finite_x.reserve(n);
 
    // Each setter fails only on invalid arguments, which the checks above exclude; a failure is
    // still reported, never ignored.
@@ -220,7 +227,9 @@ MinimiseResult minimise(const Objective &objective, const std::vector<double> &x
    std::ostringstream reason;
    if (guard.threw) {
       result.status = MinimiseStatus::objective_threw;
-      reason << "the objective threw at evaluation " << guard.evaluations << ": " << guard.exception_message;
+      reason << "the objective threw at evaluation " << guard.evaluations << ": "
+             << (guard.exception_message.empty() ? "an exception not derived from std::exception (or no memory for its message)"
+                                                 : guard.exception_message);
    } else if (guard.stopped_on_non_finite) {
       result.status = MinimiseStatus::non_finite_objective;
       reason << "the objective returned " << guard.non_finite_value << " at evaluation " << guard.evaluations
