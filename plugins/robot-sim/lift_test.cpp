@@ -1,5 +1,7 @@
 #include "plugins/robot-sim/lift_test.h"
 
+#include "core/common/error.h"
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
@@ -156,13 +158,14 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
    const gaze_trajectory_t &tau = grasp.trajectory;
    const size_t nj = hand.joint_count();
    if (tau.waypoint_count == 0 || !tau.waypoints) return failed(out, GAZE_GRASP_ERROR, "the trajectory has no waypoints");
-   for (uint32_t i = 0; i < tau.waypoint_count; ++i)
-      if (tau.waypoints[i].joint_count != nj || !tau.waypoints[i].joints)
-         return failed(out, GAZE_GRASP_ERROR, "waypoint " + std::to_string(i) + " has " +
-                                                 std::to_string(tau.waypoints[i].joint_count) + " joints, the hand " +
-                                                 std::to_string(nj));
-   if (tau.squeeze_joint_count != 0 && (tau.squeeze_joint_count != nj || !tau.squeeze_joints))
-      return failed(out, GAZE_GRASP_ERROR, "squeeze_joints do not match the hand's joint count");
+   // Joint vectors must be the hand's and within its limits: the servos would clamp silently.
+   try {
+      for (uint32_t i = 0; i < tau.waypoint_count; ++i)
+         hand.check_joints(tau.waypoints[i].joints, tau.waypoints[i].joint_count, "waypoint " + std::to_string(i));
+      if (tau.squeeze_joint_count != 0) hand.check_joints(tau.squeeze_joints, tau.squeeze_joint_count, "squeeze_joints");
+   } catch (const Error &e) {
+      return failed(out, GAZE_GRASP_ERROR, e.what());
+   }
 
    std::string error;
    MujocoModel sim = load_mjcf(lift_scene_mjcf(hand, object, object_pose, tau.waypoints[0].wrist, o.scene), error);

@@ -119,7 +119,7 @@ TEST(Validator, RealSimulatedRobotPassesItsExecuteCheck) {
    expect_clean(robot_plugin());
    const std::string status = check_status(robot_plugin(), "robot-execute");
    EXPECT_EQ(status.rfind("passed: 1 robot", 0), 0u) << status;
-   EXPECT_NE(status.find("waypoint 1 has 16 joints"), std::string::npos) << status;
+   EXPECT_NE(status.find("waypoint 1: 16 joint values"), std::string::npos) << status;
 }
 
 TEST(Validator, RealExternalPlannerAdapterPlansGraspsOnTheValidationCan) {

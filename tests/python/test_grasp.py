@@ -131,6 +131,16 @@ class SimulatedRobotTest(unittest.TestCase):
         with self.assertRaisesRegex(gaze.GazeError, "waypoint 0"):
             self.robot.execute(grasp)
 
+    def test_joints_beyond_their_limits_are_refused_naming_the_joint(self):
+        grasp = side_power_grasp(self.hand)
+        closed = list(grasp.trajectory[1].joints)
+        closed[1] = 3.0  # thumb_proximal's limits are [0, 1.48]
+        bent = gaze.Grasp(trajectory=(grasp.trajectory[0], gaze.Waypoint(grasp.trajectory[1].wrist, closed)))
+        with self.assertRaisesRegex(gaze.GazeError, r'waypoint 1: joint 1 "thumb_proximal" = 3 is outside'):
+            self.robot.execute(bent)
+        with self.assertRaisesRegex(gaze.GazeError, "squeeze_joints"):
+            self.robot.execute(gaze.Grasp(trajectory=grasp.trajectory, squeeze_joints=(9.0,) * 15))
+
     def test_reachability_is_a_workspace_shell(self):
         self.assertTrue(self.robot.is_reachable(gaze.look_at((0.4, 0.0, 0.4), (0.0, 0.0, 0.05))))
         self.assertFalse(self.robot.is_reachable(gaze.look_at((3.0, 0.0, 0.4), (0.0, 0.0, 0.05))))
