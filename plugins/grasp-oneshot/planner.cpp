@@ -1,0 +1,59 @@
+#include "plugins/grasp-oneshot/planner.h"
+
+#include "core/common/error.h"
+
+#include <algorithm>
+
+namespace gaze::oneshot {
+
+Planner::Planner(HandModel hand, std::vector<GraspModel> models, std::vector<std::string> model_sources,
+                 PlannerOptions options)
+    : hand_(std::move(hand)), models_(std::move(models)), options_(options) {
+   if (models_.empty()) fail(GAZE_ERROR_CONFIG, "no grasp model");
+   check_generation_options(options_.generation);
+   if (options_.objective.waypoints < 10) fail(GAZE_ERROR_CONFIG, "waypoints must be ≥ 10");
+   if (!(options_.collision_point_radius > 0)) fail(GAZE_ERROR_CONFIG, "collision_point_radius must be > 0");
+   for (size_t m = 0; m < models_.size(); ++m)
+      check_model_for_hand(models_[m], hand_, m < model_sources.size() ? model_sources[m] : "model " + std::to_string(m));
+   collision_ = std::make_unique<HandCollision>(hand_);
+   shapes_ = std::make_unique<LinkShapes>(hand_);
+   for (const GraspModel &m : models_)
+      configurations_.push_back(std::make_unique<ConfigurationModel>(m, hand_, options_.configuration_bandwidth,
+                                                                     options_.generation.gamma_min,
+                                                                     options_.configuration_kernels));
+}
+
+Planner::~Planner() = default;
+
+std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, uint64_t seed, uint32_t max_grasps,
+                                       std::chrono::steady_clock::time_point deadline) const {
+   std::vector<GraspRecord> out;
+   if (cloud.empty()) return out;
+   const uint32_t limit = max_grasps > 0 ? max_grasps : options_.max_grasps;
+   const std::vector<float> xyz = packed_positions(cloud);
+   const ObstacleSet obstacles = ObstacleSet::from_points(xyz.data(), cloud.size(), options_.collision_point_radius);
+   const OutputCloud output_cloud = make_output_cloud(cloud);
+   struct Ranked {
+      size_t model;
+      GeneratedGrasp grasp;
+   };
+   std::vector<Ranked> ranked;
+   std::vector<std::vector<QueryDensity>> densities(models_.size());
+   std::vector<std::unique_ptr<GraspObjective>> objectives;
+   for (size_t m = 0; m < models_.size(); ++m) {
+      // Each model draws from its own stream, so adding a model leaves the others' grasps unchanged.
+      std::mt19937_64 rng(seed * 1000003ull + m);
+      for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
+      objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
+                                                            *collision_, obstacles, options_.objective));
+      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), options_.generation, rng(), deadline))
+         ranked.push_back({m, std::move(g)});
+   }
+   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked &a, const Ranked &b) { return a.grasp.terms.score > b.grasp.terms.score; });
+   if (ranked.size() > limit) ranked.resize(limit);
+   out.reserve(ranked.size());
+   for (const Ranked &r : ranked) out.push_back(make_grasp_record(r.grasp, *objectives[r.model], *shapes_, output_cloud, options_.output));
+   return out;
+}
+
+} // namespace gaze::oneshot

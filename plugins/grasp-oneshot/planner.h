@@ -1,0 +1,54 @@
+#pragma once
+/// @file planner.h
+/// @brief The whole query (Kopicki et al. 2016 §5): for each grasp model, the links' query densities
+/// on Γ, generation (generate.h), then all models' grasps merged and ranked by score, as ABI records.
+
+#include "plugins/grasp-oneshot/grasp_output.h"
+
+#include "core/collision/hand_collision.h"
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gaze::oneshot {
+
+/// @brief Everything a plan uses.
+struct PlannerOptions {
+   DensityOptions density;
+   GenerationOptions generation;
+   ObjectiveOptions objective;
+   OutputOptions output;
+   double configuration_bandwidth = 0.15;  ///< σ of the configuration kernels, radians
+   int configuration_kernels = 10;         ///< along γ ∈ [gamma_min, 1]
+   double collision_point_radius = 0.002;  ///< Γ's points as FCL spheres of this radius, metres
+   uint32_t max_grasps = 100;              ///< pushed at most (a query's max_grasps overrides)
+};
+
+/// @brief The hand, the models and the collision shapes; plans on clouds. [instance-thread]
+class Planner {
+public:
+   /// @throws Error GAZE_ERROR_CONFIG when a model does not fit the hand (check_model_for_hand).
+   Planner(HandModel hand, std::vector<GraspModel> models, std::vector<std::string> model_sources, PlannerOptions options);
+   ~Planner();
+
+   /// @brief Grasps on `cloud`, best first, at most `max_grasps` (0: the options' count). An empty
+   /// cloud, or one without a single density sample, gives none.
+   std::vector<GraspRecord> plan(const std::vector<FeaturePoint> &cloud, uint64_t seed, uint32_t max_grasps,
+                                 std::chrono::steady_clock::time_point deadline) const;
+
+   const HandModel &hand() const noexcept { return hand_; }
+   const std::vector<GraspModel> &models() const noexcept { return models_; }
+   const PlannerOptions &options() const noexcept { return options_; }
+
+private:
+   HandModel hand_;
+   std::vector<GraspModel> models_;
+   PlannerOptions options_;
+   std::unique_ptr<HandCollision> collision_;
+   std::unique_ptr<LinkShapes> shapes_;
+   std::vector<std::unique_ptr<ConfigurationModel>> configurations_;
+};
+
+} // namespace gaze::oneshot
