@@ -6,6 +6,7 @@ add_library(gaze_grasp_oneshot_core STATIC
   feature_cloud.cpp
   point_grid.cpp
   link_shapes.cpp
+  cloud_collision.cpp
   grasp_model.cpp
   learn.cpp
   configuration_model.cpp
@@ -17,7 +18,7 @@ add_library(gaze_grasp_oneshot_core STATIC
   oneshot_options.cpp
   demonstration.cpp)
 target_include_directories(gaze_grasp_oneshot_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gaze_grasp_oneshot_core PUBLIC gaze_core gaze_core_collision gaze_core_grasp)
+target_link_libraries(gaze_grasp_oneshot_core PUBLIC gaze_core gaze_core_grasp)
 set_target_properties(gaze_grasp_oneshot_core PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(gaze_grasp_oneshot_core PUBLIC

@@ -5,10 +5,10 @@
 namespace gaze::oneshot {
 
 GraspObjective::GraspObjective(const HandModel &hand, const GraspModel &model, const ConfigurationModel &configuration,
-                               const std::vector<QueryDensity> &densities, const HandCollision &collision,
-                               const ObstacleSet &obstacles, const ObjectiveOptions &options)
+                               const std::vector<QueryDensity> &densities, const CloudCollision &collision,
+                               const ObjectiveOptions &options)
     : hand_(hand), model_(model), configuration_(configuration), densities_(densities), collision_(collision),
-      obstacles_(obstacles), options_(options), floor_(std::exp(options.log_floor)) {}
+      options_(options), floor_(std::exp(options.log_floor)) {}
 
 double GraspObjective::likelihood(const GraspPose &grasp, GraspTerms *terms) const {
    const std::vector<double> q = configuration_.joints_at(grasp.gamma);
@@ -43,10 +43,10 @@ double GraspObjective::score(const GraspPose &grasp, GraspTerms *terms) const {
    GraspTerms &t = terms ? *terms : local;
    likelihood(grasp, &t);
    const ReachPath path = reach_path(grasp);
-   t.penetration = collision_.against(obstacles_, path.wrists.back(), path.joints.back().data()).total_penetration;
+   t.penetration = collision_.total_penetration(path.wrists.back(), path.joints.back().data());
    double approach = 0.0;
    for (size_t i = 0; i + 1 < path.wrists.size(); ++i)
-      approach += collision_.against(obstacles_, path.wrists[i], path.joints[i].data()).total_penetration;
+      approach += collision_.total_penetration(path.wrists[i], path.joints[i].data());
    t.approach_penetration = approach / static_cast<double>(path.wrists.size() - 1);
    t.collision_checked = true;
    t.score -= options_.collision_weight * (t.penetration + t.approach_penetration);

@@ -5,10 +5,10 @@
 ///   score = Σ_links log(Q_link(link pose) + e^floor) + log C(q) − w_c · (P_grasp + mean P_approach)
 ///
 /// with Q the links' query densities, C the configuration model, P the total penetration depth of
-/// the hand's primitives into Γ's points (FCL, core/collision) at the grasp and at the approach
+/// the hand's primitives into Γ's points (cloud_collision.h) at the grasp and at the approach
 /// waypoints of the re-targeted reach trajectory τ.
 
-#include "core/collision/hand_collision.h"
+#include "plugins/grasp-oneshot/cloud_collision.h"
 #include "plugins/grasp-oneshot/configuration_model.h"
 #include "plugins/grasp-oneshot/query_density.h"
 
@@ -51,8 +51,8 @@ struct ReachPath {
 class GraspObjective {
 public:
    GraspObjective(const HandModel &hand, const GraspModel &model, const ConfigurationModel &configuration,
-                  const std::vector<QueryDensity> &densities, const HandCollision &collision,
-                  const ObstacleSet &obstacles, const ObjectiveOptions &options);
+                  const std::vector<QueryDensity> &densities, const CloudCollision &collision,
+                  const ObjectiveOptions &options);
 
    /// @brief Densities and configuration only (the cheap experts); terms->score excludes collision.
    double likelihood(const GraspPose &grasp, GraspTerms *terms = nullptr) const;
@@ -73,8 +73,7 @@ private:
    const GraspModel &model_;
    const ConfigurationModel &configuration_;
    const std::vector<QueryDensity> &densities_;
-   const HandCollision &collision_;
-   const ObstacleSet &obstacles_;
+   const CloudCollision &collision_;
    ObjectiveOptions options_;
    double floor_;
 };

@@ -71,6 +71,7 @@ GraspRecord make_grasp_record(const GeneratedGrasp &grasp, const GraspObjective 
    hand.link_poses(path.wrists.back(), r.joints.back().data(), poses.data());
    const std::vector<FeaturePoint> &points = *cloud.points;
    double total = 0.0;
+   std::vector<gaze_contact_t> link_contacts;  // one per involved link, for ε
    for (const ContactModel &model : objective.model().contacts) {
       const std::vector<PosedPrimitive> link = shapes.posed(model.link, poses[static_cast<size_t>(model.link)]);
       Eigen::Vector3d lo, hi;
@@ -85,7 +86,7 @@ GraspRecord make_grasp_record(const GeneratedGrasp &grasp, const GraspObjective 
          return std::fabs(a.first) != std::fabs(b.first) ? std::fabs(a.first) < std::fabs(b.first) : a.second < b.second;
       });
       if (near.size() > options.contacts_per_link) near.resize(options.contacts_per_link);
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
       double link_weight = 0.0;
       for (const auto &[d, i] : near) {
          gaze_contact_t c{};
@@ -96,6 +97,7 @@ GraspRecord make_grasp_record(const GeneratedGrasp &grasp, const GraspObjective 
          total += c.weight;
          link_weight += c.weight;
          centre += c.weight * points[i].position;
+         normal += c.weight * points[i].normal;
          r.contacts.push_back(c);
       }
       // F_τ: from the link's core toward its contacts, i.e. against the contacts' outward normals.
@@ -104,15 +106,25 @@ GraspRecord make_grasp_record(const GeneratedGrasp &grasp, const GraspObjective 
          f = -Eigen::Vector3d(points[near.front().second].normal);
       }
       r.link_normals.push_back(vec(f.normalized()));
+      if (normal.norm() > 1e-9) {
+         gaze_contact_t lc{};
+         lc.weight = link_weight;
+         lc.position = vec(centre / link_weight);
+         lc.normal = vec(normal.normalized());
+         lc.link = static_cast<uint32_t>(model.link);
+         link_contacts.push_back(lc);
+      }
    }
    if (total > 0)
       for (gaze_contact_t &c : r.contacts) c.weight /= total;
    r.quality = std::numeric_limits<double>::quiet_NaN();
-   if (options.compute_quality && r.contacts.size() >= 2) {
+   // ε of one contact per involved link (weighted mean position and normal): the hull of every
+   // contact's cone (~80 contacts × 8 edges in 6-D) costs Qhull about half a second a grasp.
+   if (options.compute_quality && link_contacts.size() >= 2) {
       GraspQualityOptions q;
       q.friction = options.friction;
       q.torque_scale = cloud.torque_scale;
-      r.quality = ferrari_canny_epsilon(r.contacts, cloud.centroid, q).epsilon;
+      r.quality = ferrari_canny_epsilon(link_contacts, cloud.centroid, q).epsilon;
    }
    const std::vector<gaze_primitive_t> primitives = hand.primitives(r.waypoints.back().wrist, r.joints.back());
    const HandClearance clearance = hand_clearance(primitives, cloud.xyz.data(), cloud.xyz.size() / 3);

@@ -23,6 +23,7 @@ struct OutputOptions {
    uint32_t contacts_per_link = 6;  ///< the nearest points of each link
    double squeeze_gamma = 0.25;     ///< the squeeze target closes this much further along the path
    bool compute_quality = true;     ///< Ferrari–Canny ε of the contacts (else NaN)
+   uint32_t quality_count = 10;     ///< ε for the best this many grasps only (Qhull ≈ 15 ms a grasp); NaN after
    double friction = 0.5;
 };
 

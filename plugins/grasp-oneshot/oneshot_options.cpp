@@ -47,6 +47,7 @@ const gaze_param_descriptor_t kParams[] = {
    {"contact_lambda", GAZE_PARAM_NUMBER, "20000", 0, 1e9, nullptr, "contact weight ∝ exp(−λ d²), 1/m²"},
    {"contacts_per_link", GAZE_PARAM_INTEGER, "6", 1, 1000, nullptr, "contacts kept per involved link (the nearest)"},
    {"compute_quality", GAZE_PARAM_BOOLEAN, "true", 0, 0, nullptr, "Ferrari–Canny ε of each grasp's contacts (else NaN)"},
+   {"quality_count", GAZE_PARAM_INTEGER, "10", 0, 1e6, nullptr, "ε for the best this many grasps (NaN for the rest)"},
    {"friction", GAZE_PARAM_NUMBER, "0.5", 0, 10, nullptr, "μ for ε"},
    {"time_limit", GAZE_PARAM_NUMBER, "30", 0.001, 1e5, nullptr, "seconds of wall time when the query gives none"},
 };
@@ -129,6 +130,7 @@ PlannerOptions planner_options(const nlohmann::json &config) {
       if (!config["compute_quality"].is_boolean()) fail(GAZE_ERROR_CONFIG, "config key \"compute_quality\": not a boolean");
       o.output.compute_quality = config["compute_quality"].get<bool>();
    }
+   o.output.quality_count = static_cast<uint32_t>(number(config, "quality_count", o.output.quality_count));
    o.output.friction = number(config, "friction", o.output.friction);
    if (g.gamma_min > g.gamma_max) fail(GAZE_ERROR_CONFIG, "config key \"gamma_min\": above gamma_max");
    if (g.final_temperature > g.initial_temperature)

@@ -15,7 +15,6 @@ Planner::Planner(HandModel hand, std::vector<GraspModel> models, std::vector<std
    if (!(options_.collision_point_radius > 0)) fail(GAZE_ERROR_CONFIG, "collision_point_radius must be > 0");
    for (size_t m = 0; m < models_.size(); ++m)
       check_model_for_hand(models_[m], hand_, m < model_sources.size() ? model_sources[m] : "model " + std::to_string(m));
-   collision_ = std::make_unique<HandCollision>(hand_);
    shapes_ = std::make_unique<LinkShapes>(hand_);
    for (const GraspModel &m : models_)
       configurations_.push_back(std::make_unique<ConfigurationModel>(m, hand_, options_.configuration_bandwidth,
@@ -30,9 +29,8 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    std::vector<GraspRecord> out;
    if (cloud.empty()) return out;
    const uint32_t limit = max_grasps > 0 ? max_grasps : options_.max_grasps;
-   const std::vector<float> xyz = packed_positions(cloud);
-   const ObstacleSet obstacles = ObstacleSet::from_points(xyz.data(), cloud.size(), options_.collision_point_radius);
    const OutputCloud output_cloud = make_output_cloud(cloud);
+   const CloudCollision collision(hand_, output_cloud.positions, options_.collision_point_radius);
    struct Ranked {
       size_t model;
       GeneratedGrasp grasp;
@@ -45,14 +43,18 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
       std::mt19937_64 rng(seed * 1000003ull + m);
       for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
       objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
-                                                            *collision_, obstacles, options_.objective));
+                                                            collision, options_.objective));
       for (GeneratedGrasp &g : generate_grasps(*objectives.back(), options_.generation, rng(), deadline))
          ranked.push_back({m, std::move(g)});
    }
    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked &a, const Ranked &b) { return a.grasp.terms.score > b.grasp.terms.score; });
    if (ranked.size() > limit) ranked.resize(limit);
    out.reserve(ranked.size());
-   for (const Ranked &r : ranked) out.push_back(make_grasp_record(r.grasp, *objectives[r.model], *shapes_, output_cloud, options_.output));
+   for (size_t i = 0; i < ranked.size(); ++i) {
+      OutputOptions output = options_.output;
+      output.compute_quality = output.compute_quality && i < output.quality_count;
+      out.push_back(make_grasp_record(ranked[i].grasp, *objectives[ranked[i].model], *shapes_, output_cloud, output));
+   }
    return out;
 }
 

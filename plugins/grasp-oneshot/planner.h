@@ -5,8 +5,6 @@
 
 #include "plugins/grasp-oneshot/grasp_output.h"
 
-#include "core/collision/hand_collision.h"
-
 #include <chrono>
 #include <memory>
 #include <string>
@@ -46,7 +44,6 @@ private:
    HandModel hand_;
    std::vector<GraspModel> models_;
    PlannerOptions options_;
-   std::unique_ptr<HandCollision> collision_;
    std::unique_ptr<LinkShapes> shapes_;
    std::vector<std::unique_ptr<ConfigurationModel>> configurations_;
 };
