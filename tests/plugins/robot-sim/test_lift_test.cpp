@@ -158,7 +158,13 @@ TEST_F(LiftTestSanity, BadTrajectoriesAreFailedOutcomes) {
    g.waypoints[1].joint_count = 3;
    o = run_lift_test(hand_, coke, kOnTable, g.grasp);
    EXPECT_EQ(o.result, GAZE_GRASP_ERROR);
-   EXPECT_NE(o.reason.find("joints"), std::string::npos) << o.reason;
+   EXPECT_NE(o.reason.find("waypoint 1: 3 joint values"), std::string::npos) << o.reason;
+   g.waypoints[1].joint_count = static_cast<uint32_t>(g.closed.size());
+   g.closed[2] = -1.0;  // thumb_middle's limits start at 0
+   o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   EXPECT_EQ(o.result, GAZE_GRASP_ERROR);
+   EXPECT_NE(o.reason.find("waypoint 1: joint 2"), std::string::npos) << o.reason;
+   EXPECT_NE(o.reason.find("outside its limits"), std::string::npos) << o.reason;
 }
 
 } // namespace

@@ -63,7 +63,7 @@ TEST_F(RobotSimPlugin, ABadGraspIsAnErrorStatusWithAMessage) {
    char buffer[512] = {0};
    gaze_message_t message = {buffer, sizeof buffer};
    EXPECT_NE(robot(*instance).execute_grasp(&instance->component(), &g.grasp, 1, &outcome, &message), GAZE_OK);
-   EXPECT_NE(std::string(buffer).find("joints"), std::string::npos) << buffer;
+   EXPECT_NE(std::string(buffer).find("joint values"), std::string::npos) << buffer;
 }
 
 TEST_F(RobotSimPlugin, BadScenesAreRefusedNamingTheKey) {
