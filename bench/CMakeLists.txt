@@ -39,3 +39,12 @@ gaze_add_bench(bench_lift_test bench_lift_test.cpp)
 target_link_libraries(bench_lift_test PRIVATE gaze_robot_sim_model gaze_core_geometry)
 target_include_directories(bench_lift_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_lift_test PRIVATE GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json")
+
+# gaze.grasp.oneshot on a 2-view sim-camera cloud of mug1, `fast` and `paper`, against the issue's goals.
+gaze_add_bench(bench_grasp_oneshot bench_grasp_oneshot.cpp)
+target_link_libraries(bench_grasp_oneshot PRIVATE gaze_core gaze_camera_sim_core)
+target_include_directories(bench_grasp_oneshot PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_grasp_oneshot PRIVATE
+  GAZE_BENCH_HAND_FILE="${PROJECT_SOURCE_DIR}/data/hands/dlr_hit2_like.json"
+  GAZE_BENCH_ONESHOT_PLUGIN="$<TARGET_FILE:gaze_grasp_oneshot>")
+add_dependencies(bench_grasp_oneshot gaze_grasp_oneshot)
