@@ -12,14 +12,14 @@ their mass properties and convex pieces for physics (docs/objects.md).
 
 import ctypes
 import json
-import weakref
 from array import array
 from ctypes import byref
 
 from . import _lib
 from . import _types as T
+from ._owned import OwnedHandle
 from .context import _c_path, _c_string, _uint
-from .errors import InvalidArgumentError, StateError
+from .errors import InvalidArgumentError
 
 __all__ = ["ObjectModel", "paper_object_ids"]
 
@@ -30,7 +30,7 @@ def paper_object_ids():
     return [lib.gaze_object_id(i).decode("utf-8") for i in range(lib.gaze_object_id_count())]
 
 
-class ObjectModel:
+class ObjectModel(OwnedHandle):
     """A generated object (`ObjectModel(id, seed)`: seed 0 is the paper14 parameter set) or one loaded
     from a mesh file (`ObjectModel.load(path, mass)`). Close it (or use ``with``) to free it."""
 
@@ -39,7 +39,7 @@ class ObjectModel:
         handle = T.gaze_object_p()
         self._lib.gaze_object_create(_c_string(object_id, "object_id"), _uint(seed, 64, "seed"),
                                      byref(handle))
-        self._adopt(handle)
+        self._take(handle)
 
     @classmethod
     def load(cls, path, mass):
@@ -52,35 +52,14 @@ class ObjectModel:
             raise InvalidArgumentError("mass must be a number of kg, got %r" % (mass,)) from None
         handle = T.gaze_object_p()
         self._lib.gaze_object_load(_c_path(path, "path"), mass, byref(handle))
-        self._adopt(handle)
+        self._take(handle)
         return self
 
-    def _adopt(self, handle):
-        self._handle_value = handle
-        self._finalizer = weakref.finalize(self, self._lib.gaze_object_destroy, handle)
+    _closed_message = "the gaze ObjectModel is closed"
+
+    def _take(self, handle):
+        self._adopt(handle, self._lib.gaze_object_destroy)
         self._info = json.loads(self._lib.gaze_object_info(handle).decode("utf-8"))
-
-    def _handle(self):
-        if self._handle_value is None:
-            raise StateError("the gaze ObjectModel is closed")
-        return self._handle_value
-
-    @property
-    def closed(self):
-        return self._handle_value is None
-
-    def close(self):
-        """Frees the object. Idempotent."""
-        if self._handle_value is not None:
-            self._handle_value = None
-            self._finalizer()
-
-    def __enter__(self):
-        self._handle()
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
     def __repr__(self):
         return "<gaze.ObjectModel %s, %d triangles, %.3f kg>" % (

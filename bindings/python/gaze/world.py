@@ -18,15 +18,15 @@ A writable C-contiguous float32 buffer is passed to C without a copy; anything e
 
 import ctypes
 import json
-import weakref
 from array import array
 from ctypes import byref, c_float
 from dataclasses import dataclass
 
 from . import _lib
 from . import _types as T
+from ._owned import OwnedHandle
 from .context import _c_path, _uint, _views_array
-from .errors import InternalError, InvalidArgumentError, StateError
+from .errors import InternalError, InvalidArgumentError
 from .geometry import Pose, View
 from ._convert import doubles as _doubles, vec3 as _vec3
 from .hand import (CollisionEstimate, HandInfo, SweptVoxel, contacts_array,
@@ -255,7 +255,7 @@ def _json(raw, what):
         raise InternalError("%s is not JSON (%s): %r" % (what, e, text)) from None
 
 
-class World:
+class World(OwnedHandle):
     """An occupancy map Λ with its object cloud Γ (gaze_world_t).
 
     `config`: None (the defaults), a dict or a JSON string; an unknown key or a bad value raises
@@ -278,33 +278,9 @@ class World:
             raise InvalidArgumentError("world config contains a NUL character")
         handle = T.gaze_world_p()
         self._lib.gaze_world_create(text, byref(handle))
-        self._handle_value = handle
-        self._finalizer = weakref.finalize(self, self._lib.gaze_world_destroy, handle)
+        self._adopt(handle, self._lib.gaze_world_destroy)
 
-    # -- lifetime ------------------------------------------------------------------------------
-    @property
-    def closed(self):
-        return self._handle_value is None
-
-    def _handle(self):
-        handle = self._handle_value
-        if handle is None:
-            raise StateError("the gaze World is closed")
-        return handle
-
-    def close(self):
-        """Destroys the world. Idempotent."""
-        if self._handle_value is None:
-            return
-        self._handle_value = None
-        self._finalizer()
-
-    def __enter__(self):
-        self._handle()
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
+    _closed_message = "the gaze World is closed"
 
     def __repr__(self):
         if self.closed:
