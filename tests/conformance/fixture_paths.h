@@ -33,6 +33,9 @@ inline std::string replay_camera_plugin() { return GAZE_CAMERA_REPLAY_PLUGIN; }
 /// @brief The external-planner adapter (its default command runs the shipped example planner).
 inline std::string grasp_external_plugin() { return GAZE_GRASP_EXTERNAL_PLUGIN; }
 
+/// @brief The one-shot learned grasp planner with its shipped models.
+inline std::string grasp_oneshot_plugin() { return GAZE_GRASP_ONESHOT_PLUGIN; }
+
 /// @brief The gaze-validate program.
 inline std::string validate_program() { return GAZE_VALIDATE; }
 

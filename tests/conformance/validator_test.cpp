@@ -129,6 +129,12 @@ TEST(Validator, RealExternalPlannerAdapterPlansGraspsOnTheValidationCan) {
    EXPECT_TRUE(std::regex_search(status, std::regex(R"(^passed: .*gaze\.grasp\.external [1-9][0-9]* grasps)"))) << status;
 }
 
+TEST(Validator, RealOneShotPlannerPlansGraspsOnTheValidationCan) {
+   expect_clean(grasp_oneshot_plugin());
+   const std::string status = check_status(grasp_oneshot_plugin(), "grasp-synthesizer-plan");
+   EXPECT_TRUE(std::regex_search(status, std::regex(R"(^passed: .*gaze\.grasp\.oneshot [1-9][0-9]* grasps)"))) << status;
+}
+
 TEST(Validator, CatchesARobotThatLiftsAir) {
    const std::string status = check_status(sdk_test_plugin(), "robot-execute");
    EXPECT_EQ(status.rfind("failed: gaze.test.sdk-robot: a hand closing on air", 0), 0u) << status;
