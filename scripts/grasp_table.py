@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""The lift table of gaze.grasp.oneshot (docs/grasping.md): for each of the paper's 14 objects, a World
+is built from gaze.camera.sim views (a complete cloud from many views, and a single-view partial cloud),
+grasps are planned with the `fast` profile, and the top-ranked one is executed by gaze.robot.sim.
+
+    python3 scripts/grasp_table.py                       # 14 objects, 12 views vs 1 view
+    python3 scripts/grasp_table.py --objects coke mug1 --complete-views 34 --single-view 0
+    python3 scripts/grasp_table.py --plugins build/lib/gaze/plugins --top 3
+
+Prints a Markdown table (one row per object) and the totals. With --top N > 1 a row also says how
+many of the N best grasps lift (the first is what the totals count).
+"""
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cli import gaze, run  # noqa: E402  (gaze from the checkout when not installed)
+from sim_views import PAPER14, VIEW_CENTRE, object_scene  # noqa: E402
+
+
+def spread(count, total=34):
+    """`count` view indices spread over the 34 candidate views (all of them when count ≥ 34)."""
+    if count >= total:
+        return list(range(total))
+    return sorted({round(i * total / count) % total for i in range(count)})
+
+
+def world_from_views(ctx, scene, hand, views, indices):
+    """A World whose Γ is integrated from the sim-camera frames at the `indices` views."""
+    camera = ctx.create("gaze.camera.sim", {"scene": scene})
+    world = gaze.World({"hand": hand})
+    for step, index in enumerate(indices):
+        world.integrate_frame(camera.capture(views[index].pose, seed=step))
+    return world
+
+
+def trial(ctx, scene, hand, views, indices, top, seed):
+    """(outcomes of the `top` best grasps, grasp count, planning seconds) on the cloud of `indices`."""
+    world = world_from_views(ctx, scene, hand, views, indices)
+    try:
+        planner = ctx.create("gaze.grasp.oneshot", {"profile": "fast"})
+        started = time.monotonic()
+        grasps = planner.plan(world, seed=seed)
+        seconds = time.monotonic() - started
+    finally:
+        world.close()
+    robot = ctx.create("gaze.robot.sim", {"scene": scene})
+    return [robot.execute(g) for g in grasps[:top]], len(grasps), seconds
+
+
+def cell(outcomes):
+    """`lifted` / `dropped` … of the first outcome, with how many of the top lift when more."""
+    if not outcomes:
+        return "no grasp"
+    first = outcomes[0]
+    text = first.result
+    if first.contacts_before_closure:
+        text += " (%d early)" % first.contacts_before_closure
+    if len(outcomes) > 1:
+        text += ", %d/%d" % (sum(o.lifted for o in outcomes), len(outcomes))
+    return text
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--objects", nargs="+", default=list(PAPER14), help="paper object ids (default: all 14)")
+    parser.add_argument("--complete-views", type=int, default=12,
+                        help="views of the complete cloud, spread over the 34 (default 12)")
+    parser.add_argument("--single-view", type=int, default=0, help="the view of the partial cloud (default 0)")
+    parser.add_argument("--top", type=int, default=1, help="grasps executed per cloud (default 1)")
+    parser.add_argument("--seed", type=int, default=7, help="planning seed (default 7)")
+    parser.add_argument("--plugins", default=None, help="plugin folder (default: the standard search path)")
+    args = parser.parse_args(argv)
+    hand = gaze.data_path(gaze.DEFAULT_HAND)
+    complete_indices = spread(args.complete_views)
+    print("| object | complete (%d views) | grasps, s | single view %d | grasps, s |"
+          % (len(complete_indices), args.single_view))
+    print("|---|---|---|---|---|")
+    lifted = {"complete": 0, "single": 0}
+    with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx:
+        views = gaze.hemisphere_views(centre=VIEW_CENTRE)
+        for name in args.objects:
+            scene = object_scene(name)
+            row = [name]
+            for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
+                outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed)
+                lifted[key] += bool(outcomes and outcomes[0].lifted)
+                row += [cell(outcomes), "%d, %.1f" % (count, seconds)]
+            print("| " + " | ".join(row) + " |", flush=True)
+    n = len(args.objects)
+    print("\ntop grasp lifted: complete %d/%d, single view %d/%d" % (lifted["complete"], n, lifted["single"], n))
+    return 0
+
+
+if __name__ == "__main__":
+    run(main, "grasp_table.py")
