@@ -91,7 +91,7 @@ json grasp_model_to_json(const GraspModel &model) {
    json approach = json::array();
    for (const ApproachWaypoint &w : model.approach) approach.push_back({{"wrist", pose_json(w.wrist)}, {"joints", w.joints}});
    const LearningParameters &p = model.parameters;
-   return json{{"format", kGraspModelFormat},
+   json j{{"format", kGraspModelFormat},
                {"grasp_type", model.grasp_type},
                {"hand", model.hand},
                {"joint_count", model.joint_count},
@@ -102,12 +102,14 @@ json grasp_model_to_json(const GraspModel &model) {
                {"contacts", std::move(contacts)},
                {"excluded_links", model.excluded_links},
                {"approach", std::move(approach)}};
+   if (!model.squeeze.empty()) j["squeeze"] = model.squeeze;
+   return j;
 }
 
 GraspModel grasp_model_from_json(const json &j, const std::string &source) {
    if (!j.is_object()) bad(source, "(top level)", "not a JSON object");
    check_keys(j, {"format", "grasp_type", "hand", "joint_count", "parameters", "kernel_layout", "contacts",
-                  "excluded_links", "approach"},
+                  "excluded_links", "approach", "squeeze"},
               source, "");
    const std::string format = text(member(j, "format", source, ""), source, "format");
    if (format != kGraspModelFormat) bad(source, "format", "is \"" + format + "\", expected \"" + kGraspModelFormat + "\"");
@@ -171,6 +173,9 @@ GraspModel grasp_model_from_json(const json &j, const std::string &source) {
       w.wrist = pose_from(member(approach[i], "wrist", source, at), source, at + ".wrist");
       w.joints = numbers(member(approach[i], "joints", source, at), m.joint_count, source, at + ".joints");
       m.approach.push_back(std::move(w));
+   }
+   if (j.contains("squeeze")) {
+      m.squeeze = numbers(j["squeeze"], m.joint_count, source, "squeeze");
    }
    return m;
 }

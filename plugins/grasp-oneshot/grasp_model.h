@@ -60,6 +60,9 @@ struct GraspModel {
    std::vector<ContactModel> contacts;      ///< one per involved link, ascending link index
    std::vector<std::string> excluded_links; ///< links with primitives but too few points
    std::vector<ApproachWaypoint> approach;  ///< pre-grasp → grasp, ≥ 2 waypoints
+   /// The demonstrated closure past the grasp's (learned) one: added to the grasp's joints for the
+   /// squeeze target, so the fingers press as hard as in the demonstration. Empty: none.
+   std::vector<double> squeeze;
 };
 
 /// @brief The model as "gaze.grasp-model/1" JSON.

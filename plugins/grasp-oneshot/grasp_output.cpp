@@ -64,6 +64,10 @@ GraspRecord make_grasp_record(const GeneratedGrasp &grasp, const GraspObjective 
       r.waypoints.push_back(w);
    }
    r.squeeze = objective.configuration().joints_at(grasp.pose.gamma + options.squeeze_gamma);
+   // The model's squeeze: the demonstrated closure past touch, so the fingers press as in the demonstration.
+   const std::vector<double> &press = objective.model().squeeze;
+   for (size_t j = 0; j < press.size() && j < r.squeeze.size(); ++j)
+      r.squeeze[j] = std::clamp(r.squeeze[j] + press[j], hand.lower(j), hand.upper(j));
 
    // Contacts: the nearest Γ points of each involved link, weight ∝ exp(−λ d²), normal from Γ
    // (oriented toward the sensor: out of the object, toward the finger).

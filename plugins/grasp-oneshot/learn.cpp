@@ -8,6 +8,62 @@
 
 namespace gaze::oneshot {
 
+namespace {
+
+/// A link this near the training cloud (signed, metres) touches it.
+constexpr double kTouchDistance = 0.001;
+/// Closure steps from the pre-grasp's joints to the grasp's.
+constexpr int kTouchSteps = 200;
+
+/// The demonstration's grasp closed until touch, the hand at the grasp's wrist: the joints move
+/// from the pre-grasp's values toward the grasp's together, and each stops (with the joints above
+/// it in its finger) at the step where a link it moves comes within kTouchDistance of the training
+/// cloud. The demonstrated closure usually sinks the fingers into the training shape (the
+/// simulator's servos need that to squeeze); the link poses at touch are the ones a contact model
+/// should describe.
+std::vector<double> closed_until_touch(const HandModel &hand, const LinkShapes &shapes,
+                                       const std::vector<FeaturePoint> &cloud, const Demonstration &demo) {
+   const std::vector<double> &open = demo.joints[demo.joints.size() - 2];
+   const std::vector<double> &closed = demo.joints.back();
+   const Eigen::Isometry3d wrist = demo.wrists.back();
+   std::vector<int> joint_of_link(hand.link_count(), -1);
+   for (size_t j = 0; j < hand.joint_count(); ++j) joint_of_link[static_cast<size_t>(hand.actuated_links()[j])] = static_cast<int>(j);
+   std::vector<double> q = open;
+   std::vector<bool> stopped(q.size(), false);
+   std::vector<Eigen::Isometry3d> poses(hand.link_count());
+   for (int step = 1; step <= kTouchSteps; ++step) {
+      const double gamma = static_cast<double>(step) / kTouchSteps;
+      std::vector<double> next = q;
+      for (size_t j = 0; j < q.size(); ++j)
+         if (!stopped[j]) next[j] = open[j] + gamma * (closed[j] - open[j]);
+      hand.link_poses(wrist, next.data(), poses.data());
+      for (size_t l = 0; l < hand.link_count(); ++l) {
+         const int link = static_cast<int>(l);
+         if (!shapes.has_primitives(link)) continue;
+         const std::vector<PosedPrimitive> posed = shapes.posed(link, poses[l]);
+         bool touches = false;
+         for (const FeaturePoint &p : cloud)
+            if (LinkShapes::distance(posed, p.position) <= kTouchDistance) {
+               touches = true;
+               break;
+            }
+         if (!touches) continue;
+         for (int up = link; up >= 0; up = hand.links()[static_cast<size_t>(up)].parent) {
+            const int j = joint_of_link[static_cast<size_t>(up)];
+            if (j >= 0 && !stopped[static_cast<size_t>(j)] && next[static_cast<size_t>(j)] != q[static_cast<size_t>(j)]) {
+               stopped[static_cast<size_t>(j)] = true;
+            }
+         }
+      }
+      // A joint that made a link touch keeps its previous value; the others take this step.
+      for (size_t j = 0; j < q.size(); ++j)
+         if (!stopped[j]) q[j] = next[j];
+   }
+   return q;
+}
+
+} // namespace
+
 GraspModel learn_grasp_model(const HandModel &hand, const std::vector<FeaturePoint> &cloud, const Demonstration &demo,
                              const LearningParameters &parameters) {
    if (demo.grasp_type.empty()) fail(GAZE_ERROR_INVALID_ARGUMENT, "demonstration: grasp_type is empty");
@@ -25,9 +81,12 @@ GraspModel learn_grasp_model(const HandModel &hand, const std::vector<FeaturePoi
    model.parameters = parameters;
 
    const Eigen::Isometry3d grasp_wrist = demo.wrists.back();
-   std::vector<Eigen::Isometry3d> poses(hand.link_count());
-   hand.link_poses(grasp_wrist, demo.joints.back().data(), poses.data());
    const LinkShapes shapes(hand);
+   // The model's grasp is the demonstrated one closed only until touch; the rest of the demonstrated
+   // closure is kept as the squeeze.
+   const std::vector<double> grasp_joints = closed_until_touch(hand, shapes, cloud, demo);
+   std::vector<Eigen::Isometry3d> poses(hand.link_count());
+   hand.link_poses(grasp_wrist, grasp_joints.data(), poses.data());
    size_t most_points = 0;
    std::string most_link;
    for (size_t l = 0; l < hand.link_count(); ++l) {
@@ -79,9 +138,12 @@ GraspModel learn_grasp_model(const HandModel &hand, const std::vector<FeaturePoi
       ApproachWaypoint w;
       w.wrist = to_grasp * demo.wrists[i];
       w.joints = demo.joints[i];
+      if (i + 1 == demo.wrists.size()) w.joints = grasp_joints;
       model.approach.push_back(std::move(w));
    }
    model.approach.back().wrist = Eigen::Isometry3d::Identity();
+   model.squeeze.resize(grasp_joints.size());
+   for (size_t j = 0; j < grasp_joints.size(); ++j) model.squeeze[j] = demo.joints.back()[j] - grasp_joints[j];
    return model;
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -40,8 +41,29 @@ TEST(OneShotLearn, LinksNearTheCylinderGetKernelsFarLinksAreExcluded) {
    EXPECT_GT(outward, side * 9 / 10) << "normals point out of the training cylinder";
    const GraspModel &m = power_model();
    std::vector<Eigen::Isometry3d> poses(hand().link_count());
-   hand().link_poses(d.demonstration.wrists.back(), d.demonstration.joints.back().data(), poses.data());
+   // The model's grasp is the demonstration closed until touch: no link sinks into the training
+   // cloud (one closure step, 3 mrad, moves a fingertip well under a millimetre), and the squeeze
+   // restores the demonstrated closure.
+   const std::vector<double> &grasp = m.approach.back().joints;
+   ASSERT_EQ(m.squeeze.size(), grasp.size());
+   double closed_less = 0;
+   for (size_t j = 0; j < grasp.size(); ++j) {
+      EXPECT_NEAR(grasp[j] + m.squeeze[j], d.demonstration.joints.back()[j], 1e-12) << hand().joint_name(j);
+      EXPECT_GE(m.squeeze[j], -1e-12) << hand().joint_name(j);
+      closed_less += m.squeeze[j];
+   }
+   EXPECT_GT(closed_less, 1.0) << "the demonstrated 0.6 rad sinks the fingers into the cylinder";
+   hand().link_poses(d.demonstration.wrists.back(), grasp.data(), poses.data());
    const LinkShapes shapes(hand());
+   for (size_t l = 0; l < hand().link_count(); ++l) {
+      const int link = static_cast<int>(l);
+      if (!shapes.has_primitives(link)) continue;
+      double nearest = 1.0;
+      for (const FeaturePoint &p : cloud) nearest = std::min(nearest, LinkShapes::distance(shapes.posed(link, poses[l]), p.position));
+      if (link != hand().root()) {
+         EXPECT_GT(nearest, 0.0) << hand().links()[l].name << " sinks into the training cloud";
+      }
+   }
    std::set<int> modelled;
    for (const ContactModel &c : m.contacts) modelled.insert(c.link);
    for (size_t l = 0; l < hand().link_count(); ++l) {
@@ -89,6 +111,7 @@ TEST(OneShotModelFile, SaveLoadRoundTrip) {
       }
    }
    EXPECT_EQ(back.approach.size(), m.approach.size());
+   EXPECT_EQ(back.squeeze, m.squeeze);
 
    EXPECT_NO_THROW(check_model_for_hand(back, hand(), path));
 }
