@@ -6,12 +6,14 @@ grasps are planned with the `fast` profile, and the top-ranked one is executed b
     python3 scripts/grasp_table.py                       # 14 objects, 12 views vs 1 view
     python3 scripts/grasp_table.py --objects coke mug1 --complete-views 34 --single-view 0
     python3 scripts/grasp_table.py --plugins build/lib/gaze/plugins --top 3
+    python3 scripts/grasp_table.py --config '{"profile": "fast", "collision_weight": 20000}'
 
 Prints a Markdown table (one row per object) and the totals. With --top N > 1 a row also says how
 many of the N best grasps lift (the first is what the totals count).
 """
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -37,11 +39,11 @@ def world_from_views(ctx, scene, hand, views, indices):
     return world
 
 
-def trial(ctx, scene, hand, views, indices, top, seed):
+def trial(ctx, scene, hand, views, indices, top, seed, config):
     """(outcomes of the `top` best grasps, grasp count, planning seconds) on the cloud of `indices`."""
     world = world_from_views(ctx, scene, hand, views, indices)
     try:
-        planner = ctx.create("gaze.grasp.oneshot", {"profile": "fast"})
+        planner = ctx.create("gaze.grasp.oneshot", config)
         started = time.monotonic()
         grasps = planner.plan(world, seed=seed)
         seconds = time.monotonic() - started
@@ -72,6 +74,8 @@ def main(argv=None):
     parser.add_argument("--single-view", type=int, default=0, help="the view of the partial cloud (default 0)")
     parser.add_argument("--top", type=int, default=1, help="grasps executed per cloud (default 1)")
     parser.add_argument("--seed", type=int, default=7, help="planning seed (default 7)")
+    parser.add_argument("--config", default='{"profile": "fast"}',
+                        help='the planner\'s config as JSON (default {"profile": "fast"})')
     parser.add_argument("--plugins", default=None, help="plugin folder (default: the standard search path)")
     args = parser.parse_args(argv)
     hand = gaze.data_path(gaze.DEFAULT_HAND)
@@ -86,7 +90,8 @@ def main(argv=None):
             scene = object_scene(name)
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
-                outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed)
+                outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
+                                                json.loads(args.config))
                 lifted[key] += bool(outcomes and outcomes[0].lifted)
                 row += [cell(outcomes), "%d, %.1f" % (count, seconds)]
             print("| " + " | ".join(row) + " |", flush=True)

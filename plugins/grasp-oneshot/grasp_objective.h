@@ -36,7 +36,7 @@ struct GraspTerms {
 
 /// @brief Weights of the objective.
 struct ObjectiveOptions {
-   double collision_weight = 2000.0;  ///< per metre of total penetration depth
+   double collision_weight = 20000.0;  ///< per metre of total penetration depth
    double log_floor = -20.0;          ///< a link far from every pose sample adds this
    int waypoints = 12;                ///< of τ (≥ 10): pre-grasp … grasp
 };

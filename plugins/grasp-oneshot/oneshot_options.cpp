@@ -24,7 +24,7 @@ const gaze_param_descriptor_t kParams[] = {
    {"polish_evaluations", GAZE_PARAM_INTEGER, "0", 0, 1e6, nullptr, "objective calls per polish; 0: the profile's (fast 40, paper 200)"},
    {"query_samples", GAZE_PARAM_INTEGER, "0", 0, 1e7, nullptr, "pose samples per link density; 0: the profile's (fast 600, paper 5000)"},
    {"max_grasps", GAZE_PARAM_INTEGER, "100", 1, 1e6, nullptr, "grasps pushed at most when the query says 0"},
-   {"collision_weight", GAZE_PARAM_NUMBER, "2000", 0, 1e9, nullptr, "score per metre of total penetration depth into Γ"},
+   {"collision_weight", GAZE_PARAM_NUMBER, "20000", 0, 1e9, nullptr, "score per metre of total penetration depth into Γ"},
    {"collision_point_radius", GAZE_PARAM_NUMBER, "0.002", 1e-5, 0.05, nullptr, "Γ's points as spheres of this radius, metres"},
    {"log_floor", GAZE_PARAM_NUMBER, "-20", -1000, 0, nullptr, "a link away from every pose sample adds this log density"},
    {"feature_bandwidth", GAZE_PARAM_NUMBER, "10", 1e-3, 1e4, nullptr, "σ of the curvature match, 1/m"},

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace gaze {
 namespace {
@@ -81,19 +83,35 @@ TEST_F(OneShotPlugin, PlansGraspsTheHostAcceptsWithFkConsistentContacts) {
       EXPECT_TRUE(std::isfinite(g.clearance));
    }
    EXPECT_TRUE(std::isfinite(grasps.front().view().quality));
-   // F_τ points from each link's core toward its contacts. At a real contact that opposes their
-   // outward normals (SPEC.md Eq. 4); a link sunk past the surface points along them. Measured:
-   // the grasps of the current models sink their links (docs/grasping.md, "What is left").
-   const gaze_grasp_t best = grasps.front().view();
-   size_t opposing = 0, link = 0;
-   for (uint32_t i = 0; i < best.contact_count; ++i) {
-      if (i > 0 && best.contacts[i].link != best.contacts[i - 1].link) ++link;
-      if (i > 0 && best.contacts[i].link == best.contacts[i - 1].link) continue;
-      const gaze_vec3_t &f = best.link_normals[link], &n = best.contacts[i].normal;
-      opposing += f.x * n.x + f.y * n.y + f.z * n.z < 0;
+   // F_τ points from each link's core toward its contacts: at a real contact that opposes their
+   // outward normals (SPEC.md Eq. 4), f·n < 0; a link sunk past the surface would point along them.
+   // The models are learned at touch and collisions are weighed, so the best grasps' links do not
+   // sink: nearly every link of the best ten opposes the mean normal of its contacts, and nearly
+   // every single contact its link's F_τ (the few others touch Γ sideways, f·n ≈ 0).
+   size_t contacts = 0, opposing_contacts = 0, links_seen = 0, links_opposing = 0;
+   for (size_t r = 0; r < std::min<size_t>(grasps.size(), 10); ++r) {
+      const gaze_grasp_t g = grasps[r].view();
+      size_t link = 0;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (uint32_t i = 0; i < g.contact_count; ++i) {
+         const gaze_vec3_t &f = g.link_normals[link], &n = g.contacts[i].normal;
+         const Eigen::Vector3d fv(f.x, f.y, f.z), nv(n.x, n.y, n.z);
+         ++contacts;
+         opposing_contacts += fv.dot(nv) < 0;
+         mean += g.contacts[i].weight * nv;
+         if (i + 1 == g.contact_count || g.contacts[i + 1].link != g.contacts[i].link) {
+            ++links_seen;
+            links_opposing += fv.dot(mean) < 0;
+            mean.setZero();
+            ++link;
+         }
+      }
    }
-   RecordProperty("links_opposing_their_contact_normals", std::to_string(opposing) + " of " + std::to_string(best.link_normal_count));
-   EXPECT_LE(opposing, best.link_normal_count);
+   RecordProperty("contacts_opposing_their_link_normal", std::to_string(opposing_contacts) + " of " + std::to_string(contacts));
+   RecordProperty("links_opposing_their_contact_normals", std::to_string(links_opposing) + " of " + std::to_string(links_seen));
+   std::printf("F_tau opposes n: %zu of %zu contacts, %zu of %zu links\n", opposing_contacts, contacts, links_opposing, links_seen);
+   EXPECT_GE(opposing_contacts * 10, contacts * 9);
+   EXPECT_GE(links_opposing * 10, links_seen * 9);
 }
 
 TEST_F(OneShotPlugin, SameSeedSameGrasps) {
