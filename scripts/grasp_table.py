@@ -40,7 +40,7 @@ def world_from_views(ctx, scene, hand, views, indices):
 
 
 def trial(ctx, scene, hand, views, indices, top, seed, config):
-    """(outcomes of the `top` best grasps, grasp count, planning seconds) on the cloud of `indices`."""
+    """([(grasp type, outcome)] of the `top` best grasps, grasp count, planning seconds) on the cloud of `indices`."""
     world = world_from_views(ctx, scene, hand, views, indices)
     try:
         planner = ctx.create("gaze.grasp.oneshot", config)
@@ -50,19 +50,19 @@ def trial(ctx, scene, hand, views, indices, top, seed, config):
     finally:
         world.close()
     robot = ctx.create("gaze.robot.sim", {"scene": scene})
-    return [robot.execute(g) for g in grasps[:top]], len(grasps), seconds
+    return [(g.grasp_type, robot.execute(g)) for g in grasps[:top]], len(grasps), seconds
 
 
 def cell(outcomes):
-    """`lifted` / `dropped` … of the first outcome, with how many of the top lift when more."""
+    """The first grasp's type and outcome (`lifted`, `dropped` …), with how many of the top lift when more."""
     if not outcomes:
         return "no grasp"
-    first = outcomes[0]
-    text = first.result
+    grasp_type, first = outcomes[0]
+    text = "%s %s" % (grasp_type, first.result)
     if first.contacts_before_closure:
         text += " (%d early)" % first.contacts_before_closure
     if len(outcomes) > 1:
-        text += ", %d/%d" % (sum(o.lifted for o in outcomes), len(outcomes))
+        text += ", %d/%d" % (sum(o.lifted for _, o in outcomes), len(outcomes))
     return text
 
 
@@ -92,7 +92,7 @@ def main(argv=None):
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
                                                 json.loads(args.config))
-                lifted[key] += bool(outcomes and outcomes[0].lifted)
+                lifted[key] += bool(outcomes and outcomes[0][1].lifted)
                 row += [cell(outcomes), "%d, %.1f" % (count, seconds)]
             print("| " + " | ".join(row) + " |", flush=True)
     n = len(args.objects)
