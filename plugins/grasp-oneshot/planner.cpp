@@ -38,13 +38,20 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    std::vector<Ranked> ranked;
    std::vector<std::vector<QueryDensity>> densities(models_.size());
    std::vector<std::unique_ptr<GraspObjective>> objectives;
+   // The profile's counts are the whole search's, shared among the models (so a second grasp type
+   // does not double the planning time).
+   GenerationOptions per_model = options_.generation;
+   const auto share = [&](uint32_t count) { return std::max<uint32_t>(1, count / static_cast<uint32_t>(models_.size())); };
+   per_model.seeds = share(per_model.seeds);
+   per_model.selected = share(per_model.selected);
+   per_model.polish_count = share(per_model.polish_count);
    for (size_t m = 0; m < models_.size(); ++m) {
       // Each model draws from its own stream, so adding a model leaves the others' grasps unchanged.
       std::mt19937_64 rng(seed * 1000003ull + m);
       for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
       objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
                                                             collision, options_.objective));
-      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), options_.generation, rng(), deadline))
+      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), deadline))
          ranked.push_back({m, std::move(g)});
    }
    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked &a, const Ranked &b) { return a.grasp.terms.score > b.grasp.terms.score; });
