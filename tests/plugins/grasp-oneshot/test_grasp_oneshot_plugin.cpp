@@ -71,6 +71,13 @@ TEST_F(OneShotPlugin, PlansGraspsTheHostAcceptsWithFkConsistentContacts) {
       EXPECT_EQ(g.trajectory.squeeze_joint_count, hand_.joint_count());
       const gaze_waypoint_t &last = g.trajectory.waypoints[g.trajectory.waypoint_count - 1];
       const std::vector<double> joints(last.joints, last.joints + last.joint_count);
+      // The squeeze presses past the grasp (the models' closure past touch), within the limits.
+      for (size_t j = 0; j < hand_.joint_count(); ++j) {
+         const double squeeze = g.trajectory.squeeze_joints[j];
+         EXPECT_GE(squeeze, joints[j] - 1e-12) << hand_.joint_name(j);
+         EXPECT_GE(squeeze, hand_.lower(j)) << hand_.joint_name(j);
+         EXPECT_LE(squeeze, hand_.upper(j)) << hand_.joint_name(j);
+      }
       const std::vector<Eigen::Isometry3d> poses = hand_.forward_kinematics(last.wrist, joints);
       std::vector<uint32_t> links;
       for (uint32_t i = 0; i < g.contact_count; ++i) {
