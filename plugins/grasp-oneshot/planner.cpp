@@ -54,13 +54,19 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
       for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), deadline))
          ranked.push_back({m, std::move(g)});
    }
-   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked &a, const Ranked &b) { return a.grasp.terms.score > b.grasp.terms.score; });
+   // Ranked by the score per modelled link: a type with fewer links has fewer log-density terms, and
+   // its summed score would outrank the others whatever the fit.
+   const auto per_link = [&](const Ranked &r) {
+      return r.grasp.terms.score / static_cast<double>(std::max<size_t>(1, models_[r.model].contacts.size()));
+   };
+   std::stable_sort(ranked.begin(), ranked.end(), [&](const Ranked &a, const Ranked &b) { return per_link(a) > per_link(b); });
    if (ranked.size() > limit) ranked.resize(limit);
    out.reserve(ranked.size());
    for (size_t i = 0; i < ranked.size(); ++i) {
       OutputOptions output = options_.output;
       output.compute_quality = output.compute_quality && i < output.quality_count;
       out.push_back(make_grasp_record(ranked[i].grasp, *objectives[ranked[i].model], *shapes_, output_cloud, output));
+      out.back().log_likelihood = per_link(ranked[i]);
    }
    return out;
 }
