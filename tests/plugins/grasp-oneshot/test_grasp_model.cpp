@@ -39,7 +39,9 @@ TEST(OneShotLearn, LinksNearTheCylinderGetKernelsFarLinksAreExcluded) {
          outward += p.normal.dot(Eigen::Vector3d(p.position.x(), p.position.y(), 0)) > 0;
       }
    EXPECT_GT(outward, side * 9 / 10) << "normals point out of the training cylinder";
-   const GraspModel &m = power_model();
+   // Learned from this very cloud: the World's perception need not give bit-identical clouds twice,
+   // and the per-link counts below are compared with the model's exactly.
+   const GraspModel m = learn_grasp_model(hand(), cloud, d.demonstration, d.parameters);
    std::vector<Eigen::Isometry3d> poses(hand().link_count());
    // The model's grasp is the demonstration closed until touch: no link sinks into the training
    // cloud (one closure step, 3 mrad, moves a fingertip well under a millimetre), and the squeeze
