@@ -38,22 +38,35 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    std::vector<Ranked> ranked;
    std::vector<std::vector<QueryDensity>> densities(models_.size());
    std::vector<std::unique_ptr<GraspObjective>> objectives;
+   // The profile's counts are the whole search's, shared among the models (so a second grasp type
+   // does not double the planning time).
+   GenerationOptions per_model = options_.generation;
+   const auto share = [&](uint32_t count) { return std::max<uint32_t>(1, count / static_cast<uint32_t>(models_.size())); };
+   per_model.seeds = share(per_model.seeds);
+   per_model.selected = share(per_model.selected);
+   per_model.polish_count = share(per_model.polish_count);
    for (size_t m = 0; m < models_.size(); ++m) {
       // Each model draws from its own stream, so adding a model leaves the others' grasps unchanged.
       std::mt19937_64 rng(seed * 1000003ull + m);
       for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
       objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
                                                             collision, options_.objective));
-      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), options_.generation, rng(), deadline))
+      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), deadline))
          ranked.push_back({m, std::move(g)});
    }
-   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked &a, const Ranked &b) { return a.grasp.terms.score > b.grasp.terms.score; });
+   // Ranked by the score per modelled link: a type with fewer links has fewer log-density terms, and
+   // its summed score would outrank the others whatever the fit.
+   const auto per_link = [&](const Ranked &r) {
+      return r.grasp.terms.score / static_cast<double>(std::max<size_t>(1, models_[r.model].contacts.size()));
+   };
+   std::stable_sort(ranked.begin(), ranked.end(), [&](const Ranked &a, const Ranked &b) { return per_link(a) > per_link(b); });
    if (ranked.size() > limit) ranked.resize(limit);
    out.reserve(ranked.size());
    for (size_t i = 0; i < ranked.size(); ++i) {
       OutputOptions output = options_.output;
       output.compute_quality = output.compute_quality && i < output.quality_count;
       out.push_back(make_grasp_record(ranked[i].grasp, *objectives[ranked[i].model], *shapes_, output_cloud, output));
+      out.back().log_likelihood = per_link(ranked[i]);
    }
    return out;
 }
