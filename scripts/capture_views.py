@@ -22,16 +22,12 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
 from cli import gaze, run  # noqa: E402  (beside this script)
-from sim_views import PAPER14, atomic_write, candidate_views, object_scene  # noqa: E402
+from sim_views import add_capture_arguments, atomic_write, candidate_views, object_scene  # noqa: E402
 
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--object", default="mug1", choices=PAPER14, help="paper object (default: %(default)s)")
-    p.add_argument("--object-seed", type=int, default=0, help="variation of the object (0: paper14)")
-    p.add_argument("--profile", default="nguyen2012", choices=("nguyen2012", "ideal"))
-    p.add_argument("--seed", type=int, default=0, help="noise seed of the first view (view i: seed + i)")
-    p.add_argument("--views", type=int, default=34, help="how many of the 34 views (default: all)")
+    add_capture_arguments(p)
     p.add_argument("--resolution", type=float, default=0.0025, help="voxel edge of the map, metres")
     p.add_argument("--output", metavar="DIR", help="default: out/views/<object>")
     p.add_argument("--plugins", metavar="PATH", action="append", help="plugin file or directory")

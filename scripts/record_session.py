@@ -28,7 +28,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
 from cli import gaze, run  # noqa: E402  (beside this script)
-from sim_views import PAPER14, candidate_views, fsync_write, object_scene  # noqa: E402
+from sim_views import add_capture_arguments, candidate_views, fsync_write, object_scene  # noqa: E402
 
 FORMAT = "gaze.session/1"
 MAX_UNIT = 65535
@@ -36,11 +36,7 @@ MAX_UNIT = 65535
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--object", default="mug1", choices=PAPER14, help="paper object (default: %(default)s)")
-    p.add_argument("--object-seed", type=int, default=0, help="variation of the object (0: paper14)")
-    p.add_argument("--profile", default="nguyen2012", choices=("nguyen2012", "ideal"))
-    p.add_argument("--seed", type=int, default=0, help="noise seed of the first view (view i: seed + i)")
-    p.add_argument("--views", type=int, default=34, help="how many of the 34 views (default: all)")
+    add_capture_arguments(p)
     p.add_argument("--format", default="png", choices=("png", "raw", "pcd"), help="frame files (default: png)")
     p.add_argument("--depth-scale", type=float, default=0.001, help="png: metres per unit (default: 0.001)")
     p.add_argument("--output", metavar="DIR", help="the session folder (default: out/sessions/<object>)")

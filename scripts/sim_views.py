@@ -16,6 +16,16 @@ def object_scene(name, seed=0, profile="nguyen2012"):
     return {"object": {"id": name, "seed": seed}, "camera": {"profile": profile}}
 
 
+def add_capture_arguments(parser):
+    """The options every capture script takes: the object and its variation, the noise profile and
+    seed, and how many of the 34 views."""
+    parser.add_argument("--object", default="mug1", choices=PAPER14, help="paper object (default: %(default)s)")
+    parser.add_argument("--object-seed", type=int, default=0, help="variation of the object (0: paper14)")
+    parser.add_argument("--profile", default="nguyen2012", choices=("nguyen2012", "ideal"))
+    parser.add_argument("--seed", type=int, default=0, help="noise seed of the first view (view i: seed + i)")
+    parser.add_argument("--views", type=int, default=34, help="how many of the 34 views (default: all)")
+
+
 def candidate_views(gaze, count=34):
     """The first `count` of the paper's 34 views (gaze.View, index 0..33) around VIEW_CENTRE."""
     return gaze.hemisphere_views(centre=VIEW_CENTRE)[:count]
