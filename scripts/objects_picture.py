@@ -16,7 +16,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import pictures  # noqa: E402  (beside this script)
-from capture_views import PAPER14, atomic_write  # noqa: E402
+from sim_views import PAPER14, atomic_write  # noqa: E402
 from cli import gaze, run  # noqa: E402  (beside this script)
 
 TILE_W, TILE_H, COLUMNS = 213, 160, 5
