@@ -82,10 +82,17 @@ std::vector<GeneratedGrasp> generate_grasps(const GraspObjective &objective, con
    std::uniform_int_distribution<size_t> pick(0, usable.size() - 1);
    const auto random_vector = [&] { return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)); };
    const auto expired = [&] { return std::chrono::steady_clock::now() >= deadline; };
+   // Annealing may use the first kAnnealingShare of the budget: the collision scoring and the polish
+   // of what it found need the rest, or a cut run returns a single scored grasp.
+   constexpr double kAnnealingShare = 0.6;
+   const auto start = std::chrono::steady_clock::now();
+   const auto annealing_deadline =
+       deadline <= start ? deadline : start + std::chrono::duration_cast<std::chrono::steady_clock::duration>((deadline - start) * kAnnealingShare);
+   const auto annealing_expired = [&] { return std::chrono::steady_clock::now() >= annealing_deadline; };
 
    std::vector<Annealed> annealed;
    std::vector<Eigen::Isometry3d> poses(hand.link_count());
-   for (uint32_t s = 0; s < o.seeds && !expired(); ++s) {
+   for (uint32_t s = 0; s < o.seeds && !annealing_expired(); ++s) {
       // Seed: a link pose from the link's density, a closure γ, the wrist that puts the link there.
       const size_t c = usable[pick(rng)];
       const PoseSample &sample = densities[c].draw(rng);

@@ -51,7 +51,11 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
       for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
       objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
                                                             collision, options_.objective));
-      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), deadline))
+      // An equal share of the time left for each model still to run: the first type must not spend
+      // a cut run's whole budget.
+      const auto now = std::chrono::steady_clock::now();
+      const auto model_deadline = deadline <= now ? deadline : now + (deadline - now) / static_cast<int>(models_.size() - m);
+      for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), model_deadline))
          ranked.push_back({m, std::move(g)});
    }
    // Ranked by the score per modelled link: a type with fewer links has fewer log-density terms, and
