@@ -8,13 +8,19 @@ grasps are planned (oneshot: the `fast` profile), and the top-ranked one is exec
     python3 scripts/grasp_table.py --plugins build/lib/gaze/plugins --top 3
     python3 scripts/grasp_table.py --config '{"profile": "fast", "collision_weight": 20000}'
     python3 scripts/grasp_table.py --planner gaze.grasp.fingertip --config '{}'
+    python3 scripts/grasp_table.py --top 10 --records lifts.jsonl   # every executed grasp, for analysis
 
 Prints a Markdown table (one row per object) and the totals. With --top N > 1 a row also says how
-many of the N best grasps lift (the first is what the totals count).
+many of the N best grasps lift (the first is what the totals count). --records appends one JSON line
+per executed grasp (fsync'd as it is written): its cloud, rank and planner's numbers, the contact
+summaries below, the outcome, and the robot's account of the lift's phases (where the object went
+and how hard the hand gripped it after each phase; docs/robot-sim.md).
 """
 
 import argparse
 import json
+import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -40,8 +46,9 @@ def world_from_views(ctx, scene, hand, views, indices):
     return world
 
 
-def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config):
-    """([(grasp type, outcome)] of the `top` best grasps, grasp count, planning seconds) on the cloud of `indices`."""
+def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, phases=None):
+    """([(grasp, outcome, phase account)] of the `top` best grasps, grasp count, planning seconds) on
+    the cloud of `indices`. `phases` is the list the context's log appends the robot's accounts to."""
     world = world_from_views(ctx, scene, hand, views, indices)
     try:
         planner = ctx.create(planner_id, config)
@@ -51,19 +58,52 @@ def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config):
     finally:
         world.close()
     robot = ctx.create("gaze.robot.sim", {"scene": scene})
-    return [(g.grasp_type, robot.execute(g)) for g in grasps[:top]], len(grasps), seconds
+    executed = []
+    for g in grasps[:top]:
+        if phases is not None:
+            phases.clear()
+        outcome = robot.execute(g)
+        account = phases[-1] if phases else None
+        if account and account.startswith(outcome.reason + "; "):
+            account = account[len(outcome.reason) + 2:]  # the log line leads with the verdict
+        executed.append((g, outcome, account))
+    return executed, len(grasps), seconds
+
+
+def contact_summary(grasp):
+    """What the planner's contacts say before any lift: the links in contact and |Σ w n|, the
+    weighted mean of the contact normals (0 when they oppose exactly, 1 when they all face one way)."""
+    weight = sum(c.weight for c in grasp.contacts)
+    mean = [sum(c.weight * c.normal[k] for c in grasp.contacts) / weight if weight > 0 else 0.0 for k in range(3)]
+    return {"links_in_contact": len({c.link for c in grasp.contacts}),
+            "mean_normal_length": math.sqrt(sum(v * v for v in mean))}
+
+
+def number(x):
+    return None if isinstance(x, float) and math.isnan(x) else x
+
+
+def record_line(name, cloud, indices, seed, rank, grasp, outcome, phases):
+    """One --records line."""
+    return {"object": name, "cloud": cloud, "views": indices, "seed": seed, "rank": rank,
+            "grasp_type": grasp.grasp_type, "log_likelihood": number(grasp.log_likelihood),
+            "quality": number(grasp.quality), "clearance": number(grasp.clearance), **contact_summary(grasp),
+            "result": outcome.result, "reason": outcome.reason, "lifted_height": outcome.lifted_height,
+            "slip_translation": outcome.slip_translation, "slip_rotation": outcome.slip_rotation,
+            "contacts_before_closure": outcome.contacts_before_closure,
+            "displacement_before_closure": outcome.displacement_before_closure, "phases": phases}
 
 
 def cell(outcomes):
     """The first grasp's type and outcome (`lifted`, `dropped` …), with how many of the top lift when more."""
     if not outcomes:
         return "no grasp"
-    grasp_type, first = outcomes[0]
-    text = "%s %s" % (grasp_type, first.result)
+    first_grasp, first = outcomes[0][0], outcomes[0][1]
+    text = "%s %s" % (first_grasp.grasp_type, first.result)
     if first.contacts_before_closure:
         text += " (%d early)" % first.contacts_before_closure
     if len(outcomes) > 1:
-        text += ", %d/%d" % (sum(o.lifted for _, o in outcomes), len(outcomes))
+        text += ", %d/%d" % (sum(o.lifted for _, o, _ in outcomes), len(outcomes))
     return text
 
 
@@ -80,6 +120,8 @@ def main(argv=None):
     parser.add_argument("--config", default=None,
                         help='the planner\'s config as JSON (default {"profile": "fast"} for oneshot, {} otherwise)')
     parser.add_argument("--plugins", default=None, help="plugin folder (default: the standard search path)")
+    parser.add_argument("--records", default=None,
+                        help="append a JSON line per executed grasp to this file (module docstring)")
     args = parser.parse_args(argv)
     if args.config is None:
         args.config = '{"profile": "fast"}' if args.planner == "gaze.grasp.oneshot" else "{}"
@@ -90,17 +132,35 @@ def main(argv=None):
           % (len(complete_indices), args.single_view))
     print("|---|---|---|---|---|")
     lifted = {"complete": 0, "single": 0}
-    with gaze.Context(load_default=not args.plugins, plugins=args.plugins) as ctx:
+    phases = [] if args.records else None
+    records = open(args.records, "a", encoding="utf-8") if args.records else None
+
+    def log(severity, source, message):
+        # The robot's phase account comes at debug level; everything from warnings up goes on to stderr.
+        if phases is not None and severity == gaze.LogSeverity.DEBUG and message.startswith("execute_grasp: "):
+            phases.append(message[len("execute_grasp: "):])
+        elif severity >= gaze.LogSeverity.WARNING:
+            print("%s: %s" % (source, message), file=sys.stderr)
+
+    with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=log,
+                      log_level=gaze.LogSeverity.DEBUG if records else gaze.LogSeverity.WARNING) as ctx:
         views = gaze.hemisphere_views(centre=VIEW_CENTRE)
         for name in args.objects:
             scene = object_scene(name)
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
-                                                args.planner, json.loads(args.config))
+                                                args.planner, json.loads(args.config), phases)
                 lifted[key] += bool(outcomes and outcomes[0][1].lifted)
+                for rank, (grasp, outcome, account) in enumerate(outcomes if records else ()):
+                    records.write(json.dumps(record_line(name, key, indices, args.seed, rank, grasp, outcome,
+                                                         account)) + "\n")
+                    records.flush()
+                    os.fsync(records.fileno())
                 row += [cell(outcomes), "%d, %.1f" % (count, seconds)]
             print("| " + " | ".join(row) + " |", flush=True)
+    if records:
+        records.close()
     n = len(args.objects)
     print("\ntop grasp lifted: complete %d/%d, single view %d/%d" % (lifted["complete"], n, lifted["single"], n))
     return 0

@@ -218,10 +218,37 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
    };
    auto hand_pose = [&]() { return body_pose(d, hand_body); };
    auto object_now = [&]() { return body_pose(d, object_body); };
+   Eigen::Isometry3d object_settled = Eigen::Isometry3d::Identity();
+   auto end_phase = [&](const char *name) {
+      LiftPhase phase;
+      phase.name = name;
+      const Eigen::Isometry3d now = object_now();
+      const Eigen::Vector3d shift = now.translation() - object_settled.translation();
+      for (int k = 0; k < 3; ++k) phase.shift[k] = shift[k];
+      phase.turn = Eigen::AngleAxisd(object_settled.linear().transpose() * now.linear()).angle();
+      std::set<int> bodies;
+      for (int c = 0; c < d->ncon; ++c) {
+         const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+         const int hand_side = b2 == object_body ? b1 : (b1 == object_body ? b2 : -1);
+         if (hand_side < first_hand_body || hand_side > last_hand_body) continue;
+         mjtNum force[6];
+         mj_contactForce(m, d, c, force);
+         phase.grip_force += force[0];
+         bodies.insert(hand_side);
+      }
+      for (int b : bodies) {
+         const char *body_name = mj_id2name(m, mjOBJ_BODY, b);
+         std::string link = body_name ? body_name : "body " + std::to_string(b);
+         if (link.rfind("hand_", 0) == 0) link.erase(0, 5);
+         phase.touching.push_back(std::move(link));
+      }
+      out.phases.push_back(std::move(phase));
+   };
 
    // Settle.
    if (!phase(o.settle, [](double) {}, false)) return failed(out, GAZE_GRASP_ERROR, "settling: " + error);
    const Eigen::Vector3d object_start = object_now().translation();
+   object_settled = object_now();
 
    // Approach: the wrist along the waypoints, the joints along all but the last waypoint's.
    const size_t nw = tau.waypoint_count;
@@ -240,6 +267,7 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       };
       if (!phase(o.approach, approach, true)) return failed(out, GAZE_GRASP_ERROR, "approach: " + error);
    }
+   end_phase("approach");
    out.displacement_before_closure = (object_now().translation() - object_start).norm();
    out.contacts_before_closure = static_cast<unsigned>(touching.size());
 
@@ -250,6 +278,7 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       for (size_t i = 0; i < nj; ++i) d->ctrl[i] = clamp_joint(i, (1 - s) * from[i] + s * grasp_joints[i]);
    };
    if (!phase(o.close, close, false)) return failed(out, GAZE_GRASP_ERROR, "closing: " + error);
+   end_phase("close");
    for (size_t i = 0; i < nj; ++i) {
       from[i] = d->ctrl[i];
       if (tau.squeeze_joint_count == nj) {
@@ -263,7 +292,9 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       for (size_t i = 0; i < nj; ++i) d->ctrl[i] = (1 - s) * from[i] + s * target[i];
    };
    if (!phase(o.squeeze, squeeze, false)) return failed(out, GAZE_GRASP_ERROR, "squeezing: " + error);
+   end_phase("squeeze");
    if (!phase(o.hold, [](double) {}, false)) return failed(out, GAZE_GRASP_ERROR, "holding: " + error);
+   end_phase("hold");
 
    // Lift and hold.
    const Eigen::Isometry3d grip = hand_pose().inverse() * object_now();
@@ -275,7 +306,9 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       set_mocap(d, w);
    };
    if (!phase(o.lift / o.lift_speed, lift, false)) return failed(out, GAZE_GRASP_ERROR, "lifting: " + error);
+   end_phase("lift");
    if (!phase(o.hold_lifted, [](double) {}, false)) return failed(out, GAZE_GRASP_ERROR, "holding lifted: " + error);
+   end_phase("hold_lifted");
 
    const Eigen::Isometry3d change = grip.inverse() * (hand_pose().inverse() * object_now());
    out.lifted_height = object_now().translation().z() - object_before_lift.z();
@@ -296,6 +329,23 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
    out.clean = out.contacts_before_closure == 0 && out.displacement_before_closure < o.max_clean_displacement;
    out.reason = "lifted";
    return out;
+}
+
+std::string describe_phases(const std::vector<LiftPhase> &phases) {
+   std::string text;
+   for (const LiftPhase &p : phases) {
+      char part[160];
+      const double moved = std::sqrt(p.shift[0] * p.shift[0] + p.shift[1] * p.shift[1] + p.shift[2] * p.shift[2]);
+      std::snprintf(part, sizeof part, "%s%s: moved %.1f mm (z %+.1f), turned %.1f deg, grip %.1f N", text.empty() ? "" : "; ",
+                    p.name.c_str(), 1e3 * moved, 1e3 * p.shift[2], p.turn * 180.0 / M_PI, p.grip_force);
+      text += part;
+      if (!p.touching.empty()) {
+         text += " (";
+         for (size_t i = 0; i < p.touching.size(); ++i) text += (i ? " " : "") + p.touching[i];
+         text += ")";
+      }
+   }
+   return text;
 }
 
 gaze_grasp_outcome_t to_c_outcome(const LiftOutcome &o) {

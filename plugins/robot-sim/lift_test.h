@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 struct mjModel_;
 struct mjData_;
@@ -52,6 +53,16 @@ struct LiftTestOptions {
    double max_clean_displacement = 0.003;          ///< m before closure for `clean`
 };
 
+/// @brief The object and the grip at the end of one phase of the protocol: why a lift failed is
+/// usually visible here (the object shoved by the approach, turned by the squeeze, or let go).
+struct LiftPhase {
+   std::string name;                  ///< approach, close, squeeze, hold, lift or hold_lifted
+   double shift[3] = {0.0, 0.0, 0.0}; ///< m, the object's position minus its settled position, world frame
+   double turn = 0.0;                 ///< rad, the object's rotation since it settled
+   double grip_force = 0.0;           ///< N, the normal forces of all hand–object contacts, summed
+   std::vector<std::string> touching; ///< the hand's links touching the object, in body order, each once
+};
+
 /// @brief What the lift test saw.
 struct LiftOutcome {
    gaze_grasp_result_t result = GAZE_GRASP_ERROR;
@@ -64,7 +75,12 @@ struct LiftOutcome {
    unsigned contacts_before_closure = 0;      ///< distinct hand geoms that touched the object before closure
    double simulated_seconds = 0.0;
    std::string reason;                ///< why it failed, or "lifted"
+   std::vector<LiftPhase> phases;     ///< the phases completed, in order (settling not included)
 };
+
+/// @brief One line describing `phases`, e.g. "approach: moved 0.0 mm, turned 0.0°, grip 0.0 N; close: …;
+/// squeeze: moved 12.3 mm, turned 17.1°, grip 35.0 N (thumb_distal index_distal); …".
+std::string describe_phases(const std::vector<LiftPhase> &phases);
 
 /// @brief Runs the lift test of `grasp` on `object` resting at `object_pose` (its frame on the table,
 /// z = 0). The trajectory's waypoints give wrist poses (the mocap target) and joint vectors (servo

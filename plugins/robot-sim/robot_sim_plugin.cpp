@@ -112,6 +112,8 @@ public:
    gaze_grasp_outcome_t execute_grasp(const gaze_grasp_t &grasp, uint64_t) override {
       const gaze::sim::LiftOutcome outcome = gaze::sim::run_lift_test(hand_, scene_.object->model, scene_.object->world_pose, grasp);
       if (outcome.result == GAZE_GRASP_ERROR) throw Error(GAZE_ERROR_FAILED, "execute_grasp: " + outcome.reason);
+      // Why a lift failed is seldom in its verdict alone: the phases show where the object went.
+      log(GAZE_LOG_DEBUG, "execute_grasp: " + outcome.reason + "; " + gaze::sim::describe_phases(outcome.phases));
       return gaze::sim::to_c_outcome(outcome);
    }
 

@@ -3,6 +3,7 @@
 
 import math
 import os
+import re
 import sys
 import unittest
 from pathlib import Path
@@ -125,6 +126,23 @@ class SimulatedRobotTest(unittest.TestCase):
         aside = self.robot.execute(side_power_grasp(self.hand, axis_xy=(0.0, 0.10)))
         self.assertEqual(aside.result, "dropped", aside.reason)
         self.assertLess(aside.lifted_height, 0.01)
+
+    def test_the_phases_of_a_lift_are_logged_at_debug_level(self):
+        messages = []
+        self.ctx.set_log(lambda severity, source, message: messages.append((severity, source, message)),
+                         gaze.LogSeverity.DEBUG)
+        try:
+            outcome = self.robot.execute(side_power_grasp(self.hand, axis_xy=(0.0, 0.10)))
+        finally:
+            self.ctx.set_log(None)
+        self.assertEqual(outcome.result, "dropped", outcome.reason)
+        lines = [m for s, _, m in messages if s == gaze.LogSeverity.DEBUG and m.startswith("execute_grasp: ")]
+        self.assertEqual(len(lines), 1, messages)
+        # The verdict, then every phase in order: the hand closed on air, so nothing was gripped.
+        self.assertIn(outcome.reason, lines[0])
+        names = re.findall(r"(\w+): moved", lines[0])
+        self.assertEqual(names, ["approach", "close", "squeeze", "hold", "lift", "hold_lifted"])
+        self.assertRegex(lines[0], r"; squeeze: moved [0-9.]+ mm \(z [-+][0-9.]+\), turned [0-9.]+ deg, grip 0\.0 N; hold:")
 
     def test_joints_of_the_wrong_count_are_refused_naming_the_waypoint(self):
         grasp = gaze.Grasp(trajectory=[gaze.Waypoint(IDENTITY, (0.0,) * 3)])

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -118,6 +120,41 @@ TEST_F(LiftTestSanity, TheSameGraspTenCentimetresAsideClosesOnAirAndFails) {
    EXPECT_FALSE(o.clean);
    EXPECT_LT(o.lifted_height, 0.01);
    EXPECT_FALSE(o.reason.empty());
+}
+
+TEST_F(LiftTestSanity, PhasesShowTheGripAndWhereTheObjectWent) {
+   const ObjectModel coke = make_paper_object("coke");
+   SideGrasp held;
+   make_side_grasp(hand_, SideGraspParams{}, held);
+   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, held.grasp);
+   ASSERT_EQ(o.result, GAZE_GRASP_LIFTED) << o.reason;
+   std::vector<std::string> names;
+   for (const LiftPhase &p : o.phases) names.push_back(p.name);
+   EXPECT_EQ(names, (std::vector<std::string>{"approach", "close", "squeeze", "hold", "lift", "hold_lifted"}));
+   const LiftPhase &approach = o.phases[0], &hold = o.phases[3], &lifted = o.phases[5];
+   // A clean approach leaves the can where it settled and untouched.
+   EXPECT_LT(Eigen::Vector3d(approach.shift[0], approach.shift[1], approach.shift[2]).norm(), 1e-3);
+   EXPECT_EQ(approach.grip_force, 0.0);
+   EXPECT_TRUE(approach.touching.empty());
+   // Held: squeezed by the thumb and fingers (the servos' torque limit bounds the sum), then carried up.
+   EXPECT_GT(hold.grip_force, 5.0);
+   EXPECT_LT(hold.grip_force, 500.0);
+   EXPECT_NE(std::find(hold.touching.begin(), hold.touching.end(), "thumb_distal"), hold.touching.end());
+   EXPECT_NEAR(lifted.shift[2], 0.15, 0.03);
+   EXPECT_GT(lifted.grip_force, 5.0);
+   const std::string text = describe_phases(o.phases);
+   EXPECT_EQ(text.rfind("approach: moved 0.0 mm", 0), 0u) << text;
+   EXPECT_NE(text.find("; hold_lifted: moved 1"), std::string::npos) << text;
+
+   SideGraspParams aside;
+   aside.object_axis = Eigen::Vector3d(0.0, 0.10, 0.0);
+   SideGrasp air;
+   make_side_grasp(hand_, aside, air);
+   const LiftOutcome missed = run_lift_test(hand_, coke, kOnTable, air.grasp);
+   ASSERT_EQ(missed.phases.size(), 6u) << missed.reason;
+   EXPECT_EQ(missed.phases[3].grip_force, 0.0);
+   EXPECT_TRUE(missed.phases[3].touching.empty());
+   EXPECT_LT(missed.phases[5].shift[2], 0.01);
 }
 
 TEST_F(LiftTestSanity, APalmDrivenThroughTheMugIsReportedWithContactsBeforeClosure) {

@@ -1,0 +1,73 @@
+"""scripts/grasp_table.py end to end on one object: the real camera, planner and robot plugins, the
+Markdown row and totals, and --records (a line per executed grasp, with the robot's phase account)."""
+
+import contextlib
+import io
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+from scene_support import REPO, plugin_dir
+
+sys.path.insert(0, str(REPO / "scripts"))
+import grasp_table  # noqa: E402
+
+PHASES = ["approach", "close", "squeeze", "hold", "lift", "hold_lifted"]
+
+
+class GraspTableTest(unittest.TestCase):
+    def run_table(self, *extra):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            status = grasp_table.main(["--objects", "coke", "--complete-views", "2", "--plugins", plugin_dir(),
+                                       *extra])
+        self.assertEqual(status, 0)
+        return out.getvalue()
+
+    def test_records_hold_every_executed_grasp_and_agree_with_the_table(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "lifts.jsonl")
+            text = self.run_table("--top", "2", "--records", path)
+            with open(path, encoding="utf-8") as f:
+                records = [json.loads(line) for line in f]
+        row = next(line for line in text.splitlines() if line.startswith("| coke |"))
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        self.assertEqual(len(records), 4, records)  # 2 clouds × the 2 best grasps
+        for cloud, cell in (("complete", cells[1]), ("single", cells[3])):
+            mine = [r for r in records if r["cloud"] == cloud]
+            self.assertEqual([r["rank"] for r in mine], [0, 1])
+            first = mine[0]
+            # The table's cell is the first grasp's type and verdict, then how many of the two lift.
+            self.assertTrue(cell.startswith("%s %s" % (first["grasp_type"], first["result"])), (cell, first))
+            self.assertTrue(cell.endswith(", %d/2" % sum(r["result"] == "lifted" for r in mine)), (cell, mine))
+            for r in mine:
+                self.assertEqual(r["object"], "coke")
+                self.assertEqual(r["seed"], 7)
+                self.assertEqual(r["views"], [0] if cloud == "single" else [0, 17])
+                self.assertGreater(r["links_in_contact"], 0)
+                self.assertTrue(0.0 <= r["mean_normal_length"] <= 1.0 + 1e-9, r)
+                self.assertEqual(r["result"] == "lifted", r["reason"] == "lifted", r)
+                # The phase account, without the verdict the record already has, names each phase once.
+                names = [part.split(":")[0] for part in r["phases"].split("; ")]
+                self.assertEqual(names, PHASES, r["phases"])
+        totals = text.strip().splitlines()[-1]
+        lifted = [r for r in records if r["rank"] == 0 and r["result"] == "lifted"]
+        self.assertEqual(totals, "top grasp lifted: complete %d/1, single view %d/1" % (
+            sum(r["cloud"] == "complete" for r in lifted), sum(r["cloud"] == "single" for r in lifted)))
+
+    def test_records_append_to_an_existing_file(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "lifts.jsonl")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write('{"earlier": true}\n')
+            self.run_table("--records", path)
+            with open(path, encoding="utf-8") as f:
+                lines = f.read().splitlines()
+        self.assertEqual(json.loads(lines[0]), {"earlier": True})
+        self.assertEqual([json.loads(line)["cloud"] for line in lines[1:]], ["complete", "single"])
+
+
+if __name__ == "__main__":
+    unittest.main()
