@@ -1,5 +1,6 @@
 """What the scripts share: `gaze` imported from the package, or from this source checkout without
-PYTHONPATH, and `run(main, name)`, which turns gaze's errors into one line on stderr and exit 1."""
+PYTHONPATH, `run(main, name)`, which turns gaze's errors into one line on stderr and exit 1, and
+`lift_log(accounts)`, a log callback that keeps gaze.robot.sim's accounts of its lifts."""
 
 import sys
 from pathlib import Path
@@ -10,7 +11,21 @@ except ModuleNotFoundError:  # a source checkout without PYTHONPATH
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bindings" / "python"))
     import gaze
 
-__all__ = ["gaze", "run"]
+__all__ = ["gaze", "run", "lift_log"]
+
+LIFT_ACCOUNT = "execute_grasp: "
+
+
+def lift_log(accounts):
+    """A gaze.Context log callback (with log_level DEBUG): appends each of gaze.robot.sim's lift
+    accounts ("<verdict>; approach: moved …; …", docs/robot-sim.md) to `accounts` and prints
+    warnings and errors to stderr as the default log would."""
+    def log(severity, source, message):
+        if severity == gaze.LogSeverity.DEBUG and message.startswith(LIFT_ACCOUNT):
+            accounts.append(message[len(LIFT_ACCOUNT):])
+        elif severity >= gaze.LogSeverity.WARNING:
+            print("%s: %s" % (source, message), file=sys.stderr)
+    return log
 
 
 def run(main, name):

@@ -20,7 +20,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from cli import gaze, run  # noqa: E402  (gaze from the checkout when not installed)
+from cli import gaze, lift_log, run  # noqa: E402  (gaze from the checkout when not installed)
 
 REPO = Path(__file__).resolve().parents[1]
 DEMOS = REPO / "data" / "grasp-models" / "demos"
@@ -86,16 +86,10 @@ def demo_lift(demo_path, mass=0.2, plugins=None):
     grasp = demonstrated_grasp(demo)
     accounts = []
 
-    def log(severity, source, message):
-        if severity == gaze.LogSeverity.DEBUG and message.startswith("execute_grasp: "):
-            accounts.append(message[len("execute_grasp: "):])
-        elif severity >= gaze.LogSeverity.WARNING:
-            print("%s: %s" % (source, message), file=sys.stderr)
-
     with tempfile.TemporaryDirectory() as tmp:
         mesh = Path(tmp) / "shape.obj"
         write_obj(mesh, *shape_mesh(demo["shape"]))
-        with gaze.Context(load_default=not plugins, plugins=plugins, log=log,
+        with gaze.Context(load_default=not plugins, plugins=plugins, log=lift_log(accounts),
                           log_level=gaze.LogSeverity.DEBUG) as ctx:
             robot = ctx.create("gaze.robot.sim", {"scene": {"object": {"mesh": str(mesh), "mass": mass}}})
             outcome = robot.execute(grasp)

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from cli import gaze, run  # noqa: E402  (gaze from the checkout when not installed)
+from cli import gaze, lift_log, run  # noqa: E402  (gaze from the checkout when not installed)
 from sim_views import PAPER14, VIEW_CENTRE, object_scene  # noqa: E402
 
 
@@ -135,13 +135,7 @@ def main(argv=None):
     phases = [] if args.records else None
     records = open(args.records, "a", encoding="utf-8") if args.records else None
 
-    def log(severity, source, message):
-        # The robot's phase account comes at debug level; everything from warnings up goes on to stderr.
-        if phases is not None and severity == gaze.LogSeverity.DEBUG and message.startswith("execute_grasp: "):
-            phases.append(message[len("execute_grasp: "):])
-        elif severity >= gaze.LogSeverity.WARNING:
-            print("%s: %s" % (source, message), file=sys.stderr)
-
+    log = lift_log(phases if phases is not None else [])
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=log,
                       log_level=gaze.LogSeverity.DEBUG if records else gaze.LogSeverity.WARNING) as ctx:
         views = gaze.hemisphere_views(centre=VIEW_CENTRE)
