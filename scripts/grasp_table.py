@@ -80,12 +80,14 @@ def contact_summary(grasp):
 
 
 def number(x):
+    """x, or None for NaN (JSON has no NaN)."""
     return None if isinstance(x, float) and math.isnan(x) else x
 
 
-def record_line(name, cloud, indices, seed, rank, grasp, outcome, phases):
-    """One --records line."""
-    return {"object": name, "cloud": cloud, "views": indices, "seed": seed, "rank": rank,
+def record_line(planner, name, cloud, indices, seed, rank, grasp, outcome, phases):
+    """One --records line; `planner` is (component id, config)."""
+    return {"planner": planner[0], "config": planner[1], "object": name, "cloud": cloud, "views": indices,
+            "seed": seed, "rank": rank,
             "grasp_type": grasp.grasp_type, "log_likelihood": number(grasp.log_likelihood),
             "quality": number(grasp.quality), "clearance": number(grasp.clearance), **contact_summary(grasp),
             "result": outcome.result, "reason": outcome.reason, "lifted_height": outcome.lifted_height,
@@ -125,15 +127,24 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.config is None:
         args.config = '{"profile": "fast"}' if args.planner == "gaze.grasp.oneshot" else "{}"
+    try:
+        config = json.loads(args.config)
+    except ValueError as e:
+        print("grasp_table.py: error: --config is not JSON: %s" % e, file=sys.stderr)
+        return 2
     hand = gaze.data_path(gaze.DEFAULT_HAND)
     complete_indices = spread(args.complete_views)
+    phases = [] if args.records else None
+    try:
+        records = open(args.records, "a", encoding="utf-8") if args.records else None
+    except OSError as e:
+        print("grasp_table.py: error: --records %s: %s" % (args.records, e.strerror), file=sys.stderr)
+        return 2
     print("%s %s, seed %d\n" % (args.planner, args.config, args.seed))
     print("| object | complete (%d views) | grasps, s | single view %d | grasps, s |"
           % (len(complete_indices), args.single_view))
     print("|---|---|---|---|---|")
     lifted = {"complete": 0, "single": 0}
-    phases = [] if args.records else None
-    records = open(args.records, "a", encoding="utf-8") if args.records else None
 
     log = lift_log(phases if phases is not None else [])
     with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=log,
@@ -144,11 +155,12 @@ def main(argv=None):
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
-                                                args.planner, json.loads(args.config), phases)
+                                                args.planner, config, phases)
                 lifted[key] += bool(outcomes and outcomes[0][1].lifted)
                 for rank, (grasp, outcome, account) in enumerate(outcomes if records else ()):
-                    records.write(json.dumps(record_line(name, key, indices, args.seed, rank, grasp, outcome,
-                                                         account)) + "\n")
+                    line = record_line((args.planner, config), name, key, indices, args.seed,
+                                       rank, grasp, outcome, account)
+                    records.write(json.dumps(line) + "\n")
                     records.flush()
                     os.fsync(records.fileno())
                 row += [cell(outcomes), "%d, %.1f" % (count, seconds)]

@@ -78,8 +78,8 @@ struct LiftOutcome {
    std::vector<LiftPhase> phases;     ///< the phases completed, in order (settling not included)
 };
 
-/// @brief One line describing `phases`, e.g. "approach: moved 0.0 mm, turned 0.0°, grip 0.0 N; close: …;
-/// squeeze: moved 12.3 mm, turned 17.1°, grip 35.0 N (thumb_distal index_distal); …".
+/// @brief One line describing `phases`, e.g. "approach: moved 0.0 mm (z +0.0), turned 0.0 deg, grip 0.0 N;
+/// close: …; squeeze: moved 17.4 mm (z +13.7), turned 17.1 deg, grip 35.0 N (thumb_distal index_distal); …".
 std::string describe_phases(const std::vector<LiftPhase> &phases);
 
 /// @brief Runs the lift test of `grasp` on `object` resting at `object_pose` (its frame on the table,

@@ -43,6 +43,7 @@ class GraspTableTest(unittest.TestCase):
             self.assertTrue(cell.startswith("%s %s" % (first["grasp_type"], first["result"])), (cell, first))
             self.assertTrue(cell.endswith(", %d/2" % sum(r["result"] == "lifted" for r in mine)), (cell, mine))
             for r in mine:
+                self.assertEqual((r["planner"], r["config"]), ("gaze.grasp.oneshot", {"profile": "fast"}))
                 self.assertEqual(r["object"], "coke")
                 self.assertEqual(r["seed"], 7)
                 self.assertEqual(r["views"], [0] if cloud == "single" else [0, 17])
@@ -56,6 +57,21 @@ class GraspTableTest(unittest.TestCase):
         lifted = [r for r in records if r["rank"] == 0 and r["result"] == "lifted"]
         self.assertEqual(totals, "top grasp lifted: complete %d/1, single view %d/1" % (
             sum(r["cloud"] == "complete" for r in lifted), sum(r["cloud"] == "single" for r in lifted)))
+
+    def test_a_records_file_that_cannot_be_opened_is_named(self):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            status = grasp_table.main(["--objects", "coke", "--records", "/nonexistent/dir/lifts.jsonl",
+                                       "--plugins", plugin_dir()])
+        self.assertEqual(status, 2)
+        self.assertIn("--records /nonexistent/dir/lifts.jsonl: No such file or directory", err.getvalue())
+
+    def test_a_config_that_is_not_json_is_named(self):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            status = grasp_table.main(["--objects", "coke", "--config", "{profile: fast}", "--plugins", plugin_dir()])
+        self.assertEqual(status, 2)
+        self.assertIn("--config is not JSON", err.getvalue())
 
     def test_records_append_to_an_existing_file(self):
         with tempfile.TemporaryDirectory() as tmp:
