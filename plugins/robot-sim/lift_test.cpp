@@ -196,15 +196,18 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
 
    const double dt = m->opt.timestep;
    auto steps_of = [dt](double seconds) { return std::max(0, static_cast<int>(std::lround(seconds / dt))); };
-   std::set<int> touching;
-   auto record_contacts = [&]() {
+   // Calls visit(contact index, hand geom) for every contact between a hand geom and the object.
+   auto for_each_hand_contact = [&](const auto &visit) {
       for (int c = 0; c < d->ncon; ++c) {
-         const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+         const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+         const int b1 = m->geom_bodyid[g1], b2 = m->geom_bodyid[g2];
          const bool h1 = b1 >= first_hand_body && b1 <= last_hand_body, h2 = b2 >= first_hand_body && b2 <= last_hand_body;
-         if (h1 && b2 == object_body) touching.insert(d->contact[c].geom1);
-         if (h2 && b1 == object_body) touching.insert(d->contact[c].geom2);
+         if (h1 && b2 == object_body) visit(c, g1);
+         if (h2 && b1 == object_body) visit(c, g2);
       }
    };
+   std::set<int> touching;
+   auto record_contacts = [&]() { for_each_hand_contact([&](int, int geom) { touching.insert(geom); }); };
    // Runs `seconds` of simulation calling `control(s)` with s ∈ (0, 1] before every step.
    auto phase = [&](double seconds, const auto &control, bool watch) -> bool {
       const int n = steps_of(seconds);
@@ -227,15 +230,12 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       for (int k = 0; k < 3; ++k) phase.shift[k] = shift[k];
       phase.turn = Eigen::AngleAxisd(object_settled.linear().transpose() * now.linear()).angle();
       std::set<int> bodies;
-      for (int c = 0; c < d->ncon; ++c) {
-         const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
-         const int hand_side = b2 == object_body ? b1 : (b1 == object_body ? b2 : -1);
-         if (hand_side < first_hand_body || hand_side > last_hand_body) continue;
+      for_each_hand_contact([&](int c, int geom) {
          mjtNum force[6];
          mj_contactForce(m, d, c, force);
          phase.grip_force += force[0];
-         bodies.insert(hand_side);
-      }
+         bodies.insert(m->geom_bodyid[geom]);
+      });
       for (int b : bodies) {
          const char *body_name = mj_id2name(m, mjOBJ_BODY, b);
          std::string link = body_name ? body_name : "body " + std::to_string(b);
