@@ -86,14 +86,24 @@ TEST(LiftTestErrors, ARunTimeErrorBecomesAFailedStep) {
 
 class LiftTestSanity : public ::testing::Test {
 protected:
+   /// The lift test of the side power grasp `p` on the coke can.
+   LiftOutcome lift_coke(const SideGraspParams &p = {}) const {
+      SideGrasp g;
+      make_side_grasp(hand_, p, g);
+      return run_lift_test(hand_, make_paper_object("coke"), kOnTable, g.grasp);
+   }
+   /// The side grasp aimed 10 cm beside the can.
+   static SideGraspParams aside() {
+      SideGraspParams p;
+      p.object_axis = Eigen::Vector3d(0.0, 0.10, 0.0);
+      return p;
+   }
+
    HandModel hand_ = HandModel::load(GAZE_TEST_HAND_FILE);
 };
 
 TEST_F(LiftTestSanity, APowerGraspAroundTheCokeCanLiftsItCleanly) {
-   const ObjectModel coke = make_paper_object("coke");
-   SideGrasp g;
-   make_side_grasp(hand_, SideGraspParams{}, g);
-   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   const LiftOutcome o = lift_coke();
    EXPECT_EQ(o.result, GAZE_GRASP_LIFTED) << o.reason;
    EXPECT_TRUE(o.lifted);
    EXPECT_TRUE(o.clean);
@@ -109,12 +119,7 @@ TEST_F(LiftTestSanity, APowerGraspAroundTheCokeCanLiftsItCleanly) {
 }
 
 TEST_F(LiftTestSanity, TheSameGraspTenCentimetresAsideClosesOnAirAndFails) {
-   const ObjectModel coke = make_paper_object("coke");
-   SideGraspParams p;
-   p.object_axis = Eigen::Vector3d(0.0, 0.10, 0.0);  // the hand aims 10 cm beside the can
-   SideGrasp g;
-   make_side_grasp(hand_, p, g);
-   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   const LiftOutcome o = lift_coke(aside());
    EXPECT_EQ(o.result, GAZE_GRASP_DROPPED) << o.reason;
    EXPECT_FALSE(o.lifted);
    EXPECT_FALSE(o.clean);
@@ -123,10 +128,7 @@ TEST_F(LiftTestSanity, TheSameGraspTenCentimetresAsideClosesOnAirAndFails) {
 }
 
 TEST_F(LiftTestSanity, PhasesShowTheGripAndWhereTheObjectWent) {
-   const ObjectModel coke = make_paper_object("coke");
-   SideGrasp held;
-   make_side_grasp(hand_, SideGraspParams{}, held);
-   const LiftOutcome o = run_lift_test(hand_, coke, kOnTable, held.grasp);
+   const LiftOutcome o = lift_coke();
    ASSERT_EQ(o.result, GAZE_GRASP_LIFTED) << o.reason;
    std::vector<std::string> names;
    for (const LiftPhase &p : o.phases) names.push_back(p.name);
@@ -146,11 +148,7 @@ TEST_F(LiftTestSanity, PhasesShowTheGripAndWhereTheObjectWent) {
    EXPECT_EQ(text.rfind("approach: moved 0.0 mm", 0), 0u) << text;
    EXPECT_NE(text.find("; hold_lifted: moved 1"), std::string::npos) << text;
 
-   SideGraspParams aside;
-   aside.object_axis = Eigen::Vector3d(0.0, 0.10, 0.0);
-   SideGrasp air;
-   make_side_grasp(hand_, aside, air);
-   const LiftOutcome missed = run_lift_test(hand_, coke, kOnTable, air.grasp);
+   const LiftOutcome missed = lift_coke(aside());
    ASSERT_EQ(missed.phases.size(), 6u) << missed.reason;
    EXPECT_EQ(missed.phases[3].grip_force, 0.0);
    EXPECT_TRUE(missed.phases[3].touching.empty());
@@ -171,11 +169,7 @@ TEST_F(LiftTestSanity, APalmDrivenThroughTheMugIsReportedWithContactsBeforeClosu
 }
 
 TEST_F(LiftTestSanity, RerunsGiveIdenticalOutcomes) {
-   const ObjectModel coke = make_paper_object("coke");
-   SideGrasp g;
-   make_side_grasp(hand_, SideGraspParams{}, g);
-   const LiftOutcome a = run_lift_test(hand_, coke, kOnTable, g.grasp);
-   const LiftOutcome b = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   const LiftOutcome a = lift_coke(), b = lift_coke();
    EXPECT_EQ(a.result, b.result);
    EXPECT_EQ(a.lifted_height, b.lifted_height);
    EXPECT_EQ(a.slip_translation, b.slip_translation);
