@@ -14,15 +14,18 @@ except ModuleNotFoundError:  # a source checkout without PYTHONPATH
 __all__ = ["gaze", "run", "lift_log"]
 
 LIFT_ACCOUNT = "execute_grasp: "
+FIRST_PHASE = "approach: "
 
 
 def lift_log(accounts):
     """A gaze.Context log callback (with log_level DEBUG): appends each of gaze.robot.sim's lift
-    accounts ("<verdict>; approach: moved …; …", docs/robot-sim.md) to `accounts` and prints
-    warnings and errors to stderr as the default log would."""
+    accounts to `accounts` without the verdict the outcome already has ("approach: moved …; close:
+    …", docs/robot-sim.md) and prints warnings and errors to stderr as the default log would."""
     def log(severity, source, message):
         if severity == gaze.LogSeverity.DEBUG and message.startswith(LIFT_ACCOUNT):
-            accounts.append(message[len(LIFT_ACCOUNT):])
+            # The line is "execute_grasp: <verdict>; approach: …": keep the phases.
+            _, found, phases = message.partition("; " + FIRST_PHASE)
+            accounts.append(FIRST_PHASE + phases if found else message[len(LIFT_ACCOUNT):])
         elif severity >= gaze.LogSeverity.WARNING:
             print("%s: %s" % (source, message), file=sys.stderr)
     return log

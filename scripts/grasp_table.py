@@ -46,9 +46,10 @@ def world_from_views(ctx, scene, hand, views, indices):
     return world
 
 
-def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, phases=None):
-    """([(grasp, outcome, phase account)] of the `top` best grasps, grasp count, planning seconds) on
-    the cloud of `indices`. `phases` is the list the context's log appends the robot's accounts to."""
+def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, accounts):
+    """([(grasp, outcome, phase account or None)] of the `top` best grasps, grasp count, planning
+    seconds) on the cloud of `indices`. `accounts` is the list the context's log (cli.lift_log)
+    appends the robot's accounts to; it stays empty when the log is not at debug level."""
     world = world_from_views(ctx, scene, hand, views, indices)
     try:
         planner = ctx.create(planner_id, config)
@@ -60,13 +61,9 @@ def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, phase
     robot = ctx.create("gaze.robot.sim", {"scene": scene})
     executed = []
     for g in grasps[:top]:
-        if phases is not None:
-            phases.clear()
+        accounts.clear()
         outcome = robot.execute(g)
-        account = phases[-1] if phases else None
-        if account and account.startswith(outcome.reason + "; "):
-            account = account[len(outcome.reason) + 2:]  # the log line leads with the verdict
-        executed.append((g, outcome, account))
+        executed.append((g, outcome, accounts[-1] if accounts else None))
     return executed, len(grasps), seconds
 
 
@@ -79,17 +76,13 @@ def contact_summary(grasp):
             "mean_normal_length": math.sqrt(sum(v * v for v in mean))}
 
 
-def number(x):
-    """x, or None for NaN (JSON has no NaN)."""
-    return None if isinstance(x, float) and math.isnan(x) else x
-
-
 def record_line(planner, name, cloud, indices, seed, rank, grasp, outcome, phases):
     """One --records line; `planner` is (component id, config)."""
+    numbers = grasp.to_dict()  # its NaNs are already None
     return {"planner": planner[0], "config": planner[1], "object": name, "cloud": cloud, "views": indices,
             "seed": seed, "rank": rank,
-            "grasp_type": grasp.grasp_type, "log_likelihood": number(grasp.log_likelihood),
-            "quality": number(grasp.quality), "clearance": number(grasp.clearance), **contact_summary(grasp),
+            **{key: numbers[key] for key in ("grasp_type", "log_likelihood", "quality", "clearance")},
+            **contact_summary(grasp),
             "result": outcome.result, "reason": outcome.reason, "lifted_height": outcome.lifted_height,
             "slip_translation": outcome.slip_translation, "slip_rotation": outcome.slip_rotation,
             "contacts_before_closure": outcome.contacts_before_closure,
@@ -134,7 +127,6 @@ def main(argv=None):
         return 2
     hand = gaze.data_path(gaze.DEFAULT_HAND)
     complete_indices = spread(args.complete_views)
-    phases = [] if args.records else None
     try:
         records = open(args.records, "a", encoding="utf-8") if args.records else None
     except OSError as e:
@@ -146,8 +138,8 @@ def main(argv=None):
     print("|---|---|---|---|---|")
     lifted = {"complete": 0, "single": 0}
 
-    log = lift_log(phases if phases is not None else [])
-    with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=log,
+    accounts = []
+    with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=lift_log(accounts),
                       log_level=gaze.LogSeverity.DEBUG if records else gaze.LogSeverity.WARNING) as ctx:
         views = gaze.hemisphere_views(centre=VIEW_CENTRE)
         for name in args.objects:
@@ -155,7 +147,7 @@ def main(argv=None):
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
-                                                args.planner, config, phases)
+                                                args.planner, config, accounts)
                 lifted[key] += bool(outcomes and outcomes[0][1].lifted)
                 for rank, (grasp, outcome, account) in enumerate(outcomes if records else ()):
                     line = record_line((args.planner, config), name, key, indices, args.seed,

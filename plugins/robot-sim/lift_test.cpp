@@ -247,7 +247,6 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
 
    // Settle.
    if (!phase(o.settle, [](double) {}, false)) return failed(out, GAZE_GRASP_ERROR, "settling: " + error);
-   const Eigen::Vector3d object_start = object_now().translation();
    object_settled = object_now();
 
    // Approach: the wrist along the waypoints, the joints along all but the last waypoint's.
@@ -268,7 +267,7 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
       if (!phase(o.approach, approach, true)) return failed(out, GAZE_GRASP_ERROR, "approach: " + error);
    }
    end_phase("approach");
-   out.displacement_before_closure = (object_now().translation() - object_start).norm();
+   out.displacement_before_closure = (object_now().translation() - object_settled.translation()).norm();
    out.contacts_before_closure = static_cast<unsigned>(touching.size());
 
    // Close to the grasp configuration, then squeeze.
