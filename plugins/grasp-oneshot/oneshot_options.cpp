@@ -64,6 +64,12 @@ double number(const nlohmann::json &config, const char *key, double fallback) {
    return config[key].get<double>();
 }
 
+bool flag(const nlohmann::json &config, const char *key, bool fallback) {
+   if (!config.contains(key)) return fallback;
+   if (!config[key].is_boolean()) fail(GAZE_ERROR_CONFIG, std::string("config key \"") + key + "\": not a boolean");
+   return config[key].get<bool>();
+}
+
 uint32_t count(const nlohmann::json &config, const char *key, uint32_t profile) {
    const double v = number(config, key, 0.0);
    if (v < 0 || v != std::floor(v) || v > 4e9) fail(GAZE_ERROR_CONFIG, std::string("config key \"") + key + "\": not a count");
@@ -136,16 +142,10 @@ PlannerOptions planner_options(const nlohmann::json &config) {
    o.output.contact_distance = number(config, "contact_distance", o.output.contact_distance);
    o.output.contact_lambda = number(config, "contact_lambda", o.output.contact_lambda);
    o.output.contacts_per_link = count(config, "contacts_per_link", o.output.contacts_per_link);
-   if (config.contains("compute_quality")) {
-      if (!config["compute_quality"].is_boolean()) fail(GAZE_ERROR_CONFIG, "config key \"compute_quality\": not a boolean");
-      o.output.compute_quality = config["compute_quality"].get<bool>();
-   }
+   o.output.compute_quality = flag(config, "compute_quality", o.output.compute_quality);
    o.quality_weight = number(config, "quality_weight", o.quality_weight);
    if (o.quality_weight < 0) fail(GAZE_ERROR_CONFIG, "config key \"quality_weight\": below 0");
-   if (config.contains("keep_above_support")) {
-      if (!config["keep_above_support"].is_boolean()) fail(GAZE_ERROR_CONFIG, "config key \"keep_above_support\": not a boolean");
-      o.keep_above_support = config["keep_above_support"].get<bool>();
-   }
+   o.keep_above_support = flag(config, "keep_above_support", o.keep_above_support);
    o.output.quality_count = static_cast<uint32_t>(number(config, "quality_count", o.output.quality_count));
    o.output.friction = number(config, "friction", o.output.friction);
    if (g.gamma_min > g.gamma_max) fail(GAZE_ERROR_CONFIG, "config key \"gamma_min\": above gamma_max");
