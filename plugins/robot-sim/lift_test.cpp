@@ -296,7 +296,15 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
    end_phase("hold");
 
    // Lift and hold.
+   // The slip's translation is the centre of mass's, in the hand's frame: the object frame's origin
+   // is a modelling convention (the paper objects' sits on the table), and measured there a turn of
+   // θ in the grip moves it by θ times a lever the modeller chose, counting the turn twice.
+   auto centre_in_hand = [&]() {
+      return hand_pose().inverse() * Eigen::Vector3d(d->xipos[3 * object_body], d->xipos[3 * object_body + 1],
+                                                     d->xipos[3 * object_body + 2]);
+   };
    const Eigen::Isometry3d grip = hand_pose().inverse() * object_now();
+   const Eigen::Vector3d centre_before_lift = centre_in_hand();
    const Eigen::Vector3d object_before_lift = object_now().translation();
    const Eigen::Isometry3d wrist_grasp = wrists[nw - 1];
    const auto lift = [&](double s) {
@@ -311,7 +319,7 @@ LiftOutcome run_lift_test(const HandModel &hand, const ObjectModel &object, cons
 
    const Eigen::Isometry3d change = grip.inverse() * (hand_pose().inverse() * object_now());
    out.lifted_height = object_now().translation().z() - object_before_lift.z();
-   out.slip_translation = change.translation().norm();
+   out.slip_translation = (centre_in_hand() - centre_before_lift).norm();
    out.slip_rotation = Eigen::AngleAxisd(change.linear()).angle();
    char text[200];
    if (out.lifted_height < o.min_lift_fraction * o.lift) {

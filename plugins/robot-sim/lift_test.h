@@ -48,7 +48,7 @@ struct LiftTestOptions {
    double lift = 0.15, lift_speed = 0.1, hold_lifted = 2.0;
    double squeeze_angle = 0.15;        ///< rad added to the flexion joints' targets (clamped to limits)
    double min_lift_fraction = 0.8;     ///< lifted: raised ≥ this × lift
-   double max_slip_translation = 0.03; ///< m, object pose relative to the hand from the lift's start
+   double max_slip_translation = 0.03; ///< m, the object's centre of mass relative to the hand, from the lift's start
    double max_slip_rotation = 0.2617993877991494;  ///< rad (15°)
    double max_clean_displacement = 0.003;          ///< m before closure for `clean`
 };
@@ -69,8 +69,8 @@ struct LiftOutcome {
    bool lifted = false;
    bool clean = false;                ///< lifted, no hand–object contact and < 3 mm displacement before closure
    double lifted_height = 0.0;        ///< m the object rose during lift and hold
-   double slip_translation = 0.0;     ///< m, object relative to the hand, from the start of the lift
-   double slip_rotation = 0.0;        ///< rad, likewise
+   double slip_translation = 0.0;     ///< m the centre of mass moved relative to the hand from the start of the lift
+   double slip_rotation = 0.0;        ///< rad the object turned relative to the hand, likewise
    double displacement_before_closure = 0.0;  ///< m the object moved before the fingers closed
    unsigned contacts_before_closure = 0;      ///< distinct hand geoms that touched the object before closure
    double simulated_seconds = 0.0;

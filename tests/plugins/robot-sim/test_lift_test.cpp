@@ -127,6 +127,29 @@ TEST_F(LiftTestSanity, TheSameGraspTenCentimetresAsideClosesOnAirAndFails) {
    EXPECT_FALSE(o.reason.empty());
 }
 
+// Where the modeller put the object's frame is no physics: the same can, its frame half a metre
+// above it, slips as much. Measured at the frame's origin (as it was until the slip was taken at the
+// centre of mass), the can's turn of about a degree in the hand read 5.8 mm of slip there and 2.0 mm
+// with the frame at the base.
+TEST_F(LiftTestSanity, TheSlipDoesNotDependOnWhereTheObjectFrameIs) {
+   const ObjectModel coke = make_paper_object("coke");
+   ObjectModel raised = coke;  // the same can, its frame 0.5 m above its base
+   const Eigen::Vector3d up(0.0, 0.0, 0.5);
+   for (ConvexPiece &piece : raised.pieces) piece.pose.translation() -= up;
+   for (size_t i = 2; i < raised.mesh.vertices.size(); i += 3) raised.mesh.vertices[i] -= static_cast<float>(up.z());
+   raised.centre_of_mass -= up;
+   SideGrasp g;
+   make_side_grasp(hand_, {}, g);
+   const LiftOutcome base = run_lift_test(hand_, coke, kOnTable, g.grasp);
+   const LiftOutcome high = run_lift_test(hand_, raised, {{0.0, 0.0, 0.5}, {0.0, 0.0, 0.0, 1.0}}, g.grasp);
+   ASSERT_EQ(base.result, GAZE_GRASP_LIFTED) << base.reason;
+   ASSERT_EQ(high.result, GAZE_GRASP_LIFTED) << high.reason;
+   EXPECT_GT(base.slip_rotation, 0.01);  // it turns enough for the frame to matter (0.5 m × 0.01 = 5 mm)
+   // MuJoCo integrates the two bodies in different coordinates: not bit for bit the same motion.
+   EXPECT_NEAR(high.slip_rotation, base.slip_rotation, 0.01);
+   EXPECT_NEAR(high.slip_translation, base.slip_translation, 1e-3) << base.slip_translation;
+}
+
 TEST_F(LiftTestSanity, PhasesShowTheGripAndWhereTheObjectWent) {
    const LiftOutcome o = lift_coke();
    ASSERT_EQ(o.result, GAZE_GRASP_LIFTED) << o.reason;
