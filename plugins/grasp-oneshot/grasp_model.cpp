@@ -103,13 +103,14 @@ json grasp_model_to_json(const GraspModel &model) {
                {"excluded_links", model.excluded_links},
                {"approach", std::move(approach)}};
    if (!model.squeeze.empty()) j["squeeze"] = model.squeeze;
+   j["frames"] = model.gravity_signed_frames ? "gravity-signed" : "unsigned";
    return j;
 }
 
 GraspModel grasp_model_from_json(const json &j, const std::string &source) {
    if (!j.is_object()) bad(source, "(top level)", "not a JSON object");
    check_keys(j, {"format", "grasp_type", "hand", "joint_count", "parameters", "kernel_layout", "contacts",
-                  "excluded_links", "approach", "squeeze"},
+                  "excluded_links", "approach", "squeeze", "frames"},
               source, "");
    const std::string format = text(member(j, "format", source, ""), source, "format");
    if (format != kGraspModelFormat) bad(source, "format", "is \"" + format + "\", expected \"" + kGraspModelFormat + "\"");
@@ -176,6 +177,12 @@ GraspModel grasp_model_from_json(const json &j, const std::string &source) {
    }
    if (j.contains("squeeze")) {
       m.squeeze = numbers(j["squeeze"], m.joint_count, source, "squeeze");
+   }
+   if (j.contains("frames")) {
+      const std::string frames = text(j["frames"], source, "frames");
+      if (frames != "gravity-signed" && frames != "unsigned")
+         bad(source, "frames", "is \"" + frames + "\", expected \"gravity-signed\" or \"unsigned\"");
+      m.gravity_signed_frames = frames == "gravity-signed";
    }
    return m;
 }

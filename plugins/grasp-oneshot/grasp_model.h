@@ -63,6 +63,10 @@ struct GraspModel {
    /// The demonstrated closure past the grasp's (learned) one: added to the grasp's joints for the
    /// squeeze target, so the fingers press as hard as in the demonstration. Empty: none.
    std::vector<double> squeeze;
+   /// The kernels are relative to gravity-signed surface frames (surface_frame.h), so the query takes
+   /// them unturned where gravity signs the frame. File key "frames": "gravity-signed"; a file
+   /// without the key ("unsigned", learned before session 7) keeps the 0-or-π turn everywhere.
+   bool gravity_signed_frames = false;
 };
 
 /// @brief The model as "gaze.grasp-model/1" JSON.

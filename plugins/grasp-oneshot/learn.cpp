@@ -79,6 +79,7 @@ GraspModel learn_grasp_model(const HandModel &hand, const std::vector<FeaturePoi
    model.hand = hand.name();
    model.joint_count = static_cast<uint32_t>(hand.joint_count());
    model.parameters = parameters;
+   model.gravity_signed_frames = true;  // the training cloud's frames are surface_frame()'s
 
    const Eigen::Isometry3d grasp_wrist = demo.wrists.back();
    const LinkShapes shapes(hand);

@@ -51,7 +51,8 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    for (size_t m = 0; m < models_.size(); ++m) {
       // Each model draws from its own stream, so adding a model leaves the others' grasps unchanged.
       std::mt19937_64 rng(seed * 1000003ull + m);
-      for (const ContactModel &c : models_[m].contacts) densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng));
+      for (const ContactModel &c : models_[m].contacts)
+         densities[m].push_back(QueryDensity::build(c, cloud, options_.density, rng, models_[m].gravity_signed_frames));
       objectives.push_back(std::make_unique<GraspObjective>(hand_, models_[m], *configurations_[m], densities[m],
                                                             collision, options_.objective));
       // An equal share of the time left for each model still to run: the first type must not spend

@@ -1,6 +1,7 @@
 #include "plugins/grasp-oneshot/query_density.h"
 
 #include "core/common/error.h"
+#include "plugins/grasp-oneshot/surface_frame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,7 @@ QueryDensity::QueryDensity(std::vector<PoseSample> samples, const DensityOptions
 }
 
 QueryDensity QueryDensity::build(const ContactModel &model, const std::vector<FeaturePoint> &cloud,
-                                 const DensityOptions &options, std::mt19937_64 &rng) {
+                                 const DensityOptions &options, std::mt19937_64 &rng, bool gravity_signed_kernels) {
    std::vector<PoseSample> samples;
    if (cloud.empty() || model.kernels.empty()) return QueryDensity(std::move(samples), options);
    samples.reserve(options.samples);
@@ -65,9 +66,12 @@ QueryDensity QueryDensity::build(const ContactModel &model, const std::vector<Fe
       const double u = unit(rng) * total;
       const size_t k = static_cast<size_t>(std::lower_bound(match.begin(), match.end(), u) - match.begin());
       const ContactKernel &kernel = model.kernels[std::min(k, match.size() - 1)];
-      // The k1 direction has no sign (0 or π); without a reliable direction any angle is as good.
+      // The k1 direction has no sign (0 or π) unless gravity gives it one (surface_frame.h); without a
+      // reliable direction any angle is as good. One draw either way keeps the stream's use fixed.
       const bool directional = p.from_curvature && p.k1 - p.k2 >= options.isotropic_curvature;
-      const double angle = directional ? (unit(rng) < 0.5 ? 0.0 : kPi) : 2 * kPi * unit(rng);
+      const bool signed_frame = gravity_signed_kernels && gravity_signed(p.frame.linear());
+      const double turn = unit(rng);
+      const double angle = directional ? (signed_frame || turn < 0.5 ? 0.0 : kPi) : 2 * kPi * turn;
       Eigen::Isometry3d relative = Eigen::Isometry3d::Identity();
       relative.linear() = kernel.orientation.toRotationMatrix();
       relative.translation() = kernel.position;

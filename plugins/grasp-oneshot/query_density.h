@@ -48,9 +48,11 @@ public:
 
    /// @brief Samples `options.samples` poses for `model` on `cloud`. A point whose curvatures match
    /// no kernel (all match weights underflow) is redrawn, up to 4 × samples draws; fewer samples
-   /// (possibly none) are kept then. Deterministic for the state of `rng`.
+   /// (possibly none) are kept then. Deterministic for the state of `rng`. With `gravity_signed_kernels`
+   /// (the model was learned on gravity-signed frames, surface_frame.h) a point whose frame gravity
+   /// signs takes the kernel as it is; otherwise a directional point turns it by 0 or π.
    static QueryDensity build(const ContactModel &model, const std::vector<FeaturePoint> &cloud,
-                             const DensityOptions &options, std::mt19937_64 &rng);
+                             const DensityOptions &options, std::mt19937_64 &rng, bool gravity_signed_kernels = false);
 
    /// @brief Q(s) at the link pose.
    double value(const Eigen::Isometry3d &link_pose) const;

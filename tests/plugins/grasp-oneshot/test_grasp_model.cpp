@@ -114,6 +114,8 @@ TEST(OneShotModelFile, SaveLoadRoundTrip) {
    }
    EXPECT_EQ(back.approach.size(), m.approach.size());
    EXPECT_EQ(back.squeeze, m.squeeze);
+   EXPECT_TRUE(m.gravity_signed_frames);  // learned on surface_frame()'s gravity-signed frames
+   EXPECT_EQ(back.gravity_signed_frames, m.gravity_signed_frames);
 
    EXPECT_NO_THROW(check_model_for_hand(back, hand(), path));
 }
@@ -149,6 +151,13 @@ TEST(OneShotModelFile, BadModelsAreNamed) {
    j = good;
    j["surprise"] = 1;
    expect_refused(j, "surprise");
+   j = good;
+   j["frames"] = "sideways";
+   expect_refused(j, "frames");
+   // A model learned before the frames were signed has no "frames" key: unsigned.
+   j = good;
+   j.erase("frames");
+   EXPECT_FALSE(grasp_model_from_json(j, "old.json").gravity_signed_frames);
    const std::string path = testing::TempDir() + "oneshot_not_json.json";
    std::ofstream(path) << "{ not json";
    EXPECT_THROW(load_grasp_model(path), Error);

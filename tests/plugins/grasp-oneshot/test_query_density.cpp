@@ -62,6 +62,47 @@ TEST(OneShotQueryDensity, SamplesComposeTheFrameAndTheKernel) {
    EXPECT_TRUE(QueryDensity::build(model, {flat}, o, rng2).empty());
 }
 
+// Kernels learned on gravity-signed frames are taken unturned where gravity signs the query point's
+// frame; elsewhere, and for unsigned models, the k1 direction's sign is a coin flip (0 or π).
+TEST(OneShotQueryDensity, SamplesTurnByPiUnlessGravitySignsTheFrame) {
+   ContactModel model;
+   model.link = 3;
+   ContactKernel k;
+   k.position = Eigen::Vector3d(0.01, 0, 0.02);  // 1 cm along the frame's x, 2 cm out
+   k.k1 = 30;
+   k.weight = 1.0;
+   model.kernels = {k};
+   const auto point = [](const Eigen::Vector3d &normal, const Eigen::Vector3d &direction) {
+      FeaturePoint p;
+      p.position = Eigen::Vector3d(0.1, 0.2, 0.3);
+      p.normal = normal;
+      const SurfaceFrame f = surface_frame(normal, direction);
+      p.frame = surface_pose(p.position, f);
+      p.from_curvature = f.from_curvature;
+      p.k1 = 30;
+      return p;
+   };
+   const FeaturePoint side = point(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());  // a can's side
+   const FeaturePoint lid = point(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());   // its top
+   DensityOptions o;
+   o.samples = 64;
+   // The number of samples on each side of the point along its frame's x.
+   const auto sides = [&](const FeaturePoint &p, bool signed_kernels) {
+      std::mt19937_64 rng(11);
+      const QueryDensity q = QueryDensity::build(model, {p}, o, rng, signed_kernels);
+      const Eigen::Vector3d x = p.frame.linear().col(0);
+      std::pair<int, int> count{0, 0};
+      for (const PoseSample &s : q.samples()) ((s.position - p.position).dot(x) > 0 ? count.first : count.second)++;
+      return count;
+   };
+   EXPECT_EQ(sides(side, true), std::make_pair(64, 0));
+   const auto unsigned_side = sides(side, false), signed_lid = sides(lid, true);
+   EXPECT_GT(unsigned_side.first, 16);
+   EXPECT_GT(unsigned_side.second, 16);
+   EXPECT_GT(signed_lid.first, 16);
+   EXPECT_GT(signed_lid.second, 16);
+}
+
 TEST(OneShotConfigurationModel, PathInterpolationAndLikelihood) {
    const HandModel hand = HandModel::load(GAZE_TEST_HAND_FILE);
    GraspModel m;
