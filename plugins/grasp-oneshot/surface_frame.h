@@ -7,7 +7,8 @@
 /// The k1 direction has no sign of its own. Kopicki's query turns every kernel by 0 or π about the
 /// normal for it, which makes a grasp and the same grasp turned over (the power grasp's thumb on top
 /// instead of lowest) equally likely. Under gravity they are different grasps, and the world's up
-/// (+z: the objects stand on a table at z = 0) gives the sign: x is chosen so that the one of x, y
+/// (+z, which the ABI guarantees: gaze/types.h, "z axis points up from the table") gives the sign:
+/// x is chosen so that the one of x, y
 /// nearer the vertical points up. Where the tangent plane is nearly horizontal (both within
 /// kGravitySigned of it) that sign is noise, and the query still turns by 0 or π.
 
