@@ -44,6 +44,9 @@ struct ConvexPiece {
    Eigen::Vector3d size = Eigen::Vector3d::Zero();           ///< as MuJoCo's geom size, see PieceShape
    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   ///< the piece frame in the object frame
    std::vector<float> vertices;  ///< mesh: x y z per vertex in the piece frame; empty for the other shapes
+   /// @brief false: the piece collides with the hand only, not with the table (a stand-in's shell,
+   /// object_from_points.h, rests on one foot piece instead of dozens of boxes).
+   bool touches_table = true;
 };
 
 /// @brief A box piece.

@@ -23,9 +23,12 @@ using mjcf::vec3;
 // while hand-object, hand-table and object-table pairs collide.
 constexpr const char *kTableBits = "contype=\"1\" conaffinity=\"3\"";
 constexpr const char *kObjectBits = "contype=\"1\" conaffinity=\"2\"";
+// A piece that does not touch the table (a stand-in's shell, core/objects/object_from_points.h)
+// carries contype 4, which neither the table nor the hand accepts, and accepts the hand (contype 2).
+constexpr const char *kHandOnlyBits = "contype=\"4\" conaffinity=\"2\"";
 
 void write_piece(std::ostringstream &out, const ConvexPiece &p) {
-   out << "    <geom name=\"object_" << p.name << "\" " << kObjectBits << " ";
+   out << "    <geom name=\"object_" << p.name << "\" " << (p.touches_table ? kObjectBits : kHandOnlyBits) << " ";
    switch (p.shape) {
    case PieceShape::box: out << "type=\"box\" size=\"" << vec3(p.size) << "\""; break;
    case PieceShape::capsule: out << "type=\"capsule\" size=\"" << number(p.size.x()) << " " << number(p.size.y()) << "\""; break;
