@@ -1,6 +1,7 @@
 # gaze.grasp.oneshot: Kopicki et al. (IJRR 2016) one-shot learned dexterous grasps (docs/grasping.md).
 # gaze_grasp_oneshot_core holds the method (learning, densities, generation, output); the plugin,
-# the learning tool, the tests and the bench link it.
+# the learning tool, the tests and the bench link it. The optional lift check (lift_check.h) runs
+# gaze.robot.sim's lift test, so the method links the simulated robot's MuJoCo model code.
 add_library(gaze_grasp_oneshot_core STATIC
   surface_frame.cpp
   feature_cloud.cpp
@@ -14,9 +15,10 @@ add_library(gaze_grasp_oneshot_core STATIC
   grasp_output.cpp
   planner.cpp
   oneshot_options.cpp
-  demonstration.cpp)
+  demonstration.cpp
+  lift_check.cpp)
 target_include_directories(gaze_grasp_oneshot_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gaze_grasp_oneshot_core PUBLIC gaze_core gaze_core_grasp)
+target_link_libraries(gaze_grasp_oneshot_core PUBLIC gaze_core gaze_core_grasp gaze_core_geometry gaze_robot_sim_model)
 set_target_properties(gaze_grasp_oneshot_core PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(gaze_grasp_oneshot_core PUBLIC

@@ -91,9 +91,9 @@ public:
       const double limit = query.time_limit > 0 ? query.time_limit : time_limit_;
       const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(limit));
       std::vector<gaze::GraspRecord> grasps;
-      bool time_cut = false;
+      gaze::oneshot::PlanReport report;
       try {
-         grasps = planner_.plan(features, query.seed, query.max_grasps, deadline, &time_cut);
+         grasps = planner_.plan(features, query.seed, query.max_grasps, deadline, &report);
       } catch (const gaze::Error &e) {
          throw Error(e.status(), std::string("plan: ") + e.what());
       }
@@ -104,7 +104,8 @@ public:
       }
       log(GAZE_LOG_DEBUG, "gaze.grasp.oneshot: " + std::to_string(grasps.size()) + " grasps on " +
                               std::to_string(features.size()) + " points");
-      if (time_cut)
+      for (const std::string &line : report.lift_checks) log(GAZE_LOG_INFO, "gaze.grasp.oneshot: " + line);
+      if (report.time_cut)
          log(GAZE_LOG_WARNING, "the time limit (" + std::to_string(limit) +
                                    " s) cut the search; these grasps depend on the machine's speed, not on the seed alone");
    }

@@ -55,6 +55,12 @@ const gaze_param_descriptor_t kParams[] = {
    {"compute_quality", GAZE_PARAM_BOOLEAN, "true", 0, 0, nullptr, "Ferrari–Canny ε of each grasp's contacts (else NaN)"},
    {"quality_count", GAZE_PARAM_INTEGER, "10", 0, 1e6, nullptr, "ε for the best this many grasps (NaN for the rest)"},
    {"friction", GAZE_PARAM_NUMBER, "0.5", 0, 10, nullptr, "μ for ε"},
+   {"lift_check", GAZE_PARAM_INTEGER, "0", 0, 1000, nullptr,
+    "the best this many grasps are tried, until one lifts, by the MuJoCo lift test on a stand-in built from Γ; 0: no check"},
+   {"lift_check_mass", GAZE_PARAM_NUMBER, "0.3", 0.001, 100, nullptr, "kg the stand-in weighs"},
+   {"lift_check_cell", GAZE_PARAM_NUMBER, "0.005", 0.001, 0.1, nullptr, "edge of Γ's cells that become the stand-in's boxes, metres"},
+   {"lift_check_weight", GAZE_PARAM_NUMBER, "100", 0, 1e6, nullptr,
+    "added to the score of the first grasp that lifted the stand-in; 0: all are tried and only reported"},
    {"time_limit", GAZE_PARAM_NUMBER, "30", 0.001, 1e5, nullptr, "seconds of wall time when the query gives none"},
 };
 
@@ -148,6 +154,11 @@ PlannerOptions planner_options(const nlohmann::json &config) {
    o.keep_above_support = flag(config, "keep_above_support", o.keep_above_support);
    o.output.quality_count = static_cast<uint32_t>(number(config, "quality_count", o.output.quality_count));
    o.output.friction = number(config, "friction", o.output.friction);
+   o.lift_check.count = count(config, "lift_check", 0);
+   o.lift_check.mass = number(config, "lift_check_mass", o.lift_check.mass);
+   o.lift_check.cell = number(config, "lift_check_cell", o.lift_check.cell);
+   o.lift_check.weight = number(config, "lift_check_weight", o.lift_check.weight);
+   o.lift_check.threads = g.threads;
    if (g.gamma_min > g.gamma_max) fail(GAZE_ERROR_CONFIG, "config key \"gamma_min\": above gamma_max");
    if (g.final_temperature > g.initial_temperature)
       fail(GAZE_ERROR_CONFIG, "config key \"final_temperature\": above initial_temperature");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace gaze::oneshot {
 
@@ -26,9 +27,9 @@ Planner::Planner(HandModel hand, std::vector<GraspModel> models, std::vector<std
 Planner::~Planner() = default;
 
 std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, uint64_t seed, uint32_t max_grasps,
-                                       std::chrono::steady_clock::time_point deadline, bool *time_cut) const {
+                                       std::chrono::steady_clock::time_point deadline, PlanReport *report) const {
    std::vector<GraspRecord> out;
-   if (time_cut) *time_cut = false;
+   if (report) *report = PlanReport{};
    if (cloud.empty()) return out;
    const uint32_t limit = max_grasps > 0 ? max_grasps : options_.max_grasps;
    const OutputCloud output_cloud = make_output_cloud(cloud);
@@ -62,7 +63,7 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
       bool model_cut = false;
       for (GeneratedGrasp &g : generate_grasps(*objectives.back(), per_model, rng(), model_deadline, &model_cut))
          ranked.push_back({m, std::move(g)});
-      if (time_cut && model_cut) *time_cut = true;
+      if (report && model_cut) report->time_cut = true;
    }
    // Ranked by the score per modelled link: a type with fewer links has fewer log-density terms, and
    // its summed score would outrank the others whatever the fit.
@@ -89,6 +90,29 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
          r.log_likelihood += options_.quality_weight * std::log((std::isfinite(r.quality) ? r.quality : 0.0) + 1e-3);
       std::stable_sort(out.begin(), out.end(),
                        [](const GraspRecord &a, const GraspRecord &b) { return a.log_likelihood > b.log_likelihood; });
+   }
+   if (options_.lift_check.count > 0 && !out.empty()) {
+      // The first of the best few that lifts Γ's stand-in goes first: the verdict as one more
+      // expert, of weight `weight`, for the one grasp it was asked of.
+      std::vector<Eigen::Vector3d> positions;
+      positions.reserve(cloud.size());
+      for (const FeaturePoint &p : cloud) positions.push_back(p.position);
+      const LiftCheckResult check = check_lifts(hand_, positions, out, options_.lift_check, deadline);
+      if (report) {
+         if (check.cut) report->time_cut = true;
+         for (size_t i = 0; i < out.size(); ++i) {
+            if (!check.verdicts[i].tried) continue;
+            char head[160];
+            std::snprintf(head, sizeof head, "lift check: grasp %zu by score (%s, score %.3f) on Γ's stand-in: ", i,
+                          out[i].grasp_type.c_str(), out[i].log_likelihood);
+            report->lift_checks.push_back(head + check.verdicts[i].reason);
+         }
+      }
+      if (check.first_lifted >= 0) {
+         out[static_cast<size_t>(check.first_lifted)].log_likelihood += options_.lift_check.weight;
+         std::stable_sort(out.begin(), out.end(),
+                          [](const GraspRecord &a, const GraspRecord &b) { return a.log_likelihood > b.log_likelihood; });
+      }
    }
    return out;
 }

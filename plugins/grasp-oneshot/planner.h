@@ -4,6 +4,7 @@
 /// on Γ, generation (generate.h), then all models' grasps merged and ranked by score, as ABI records.
 
 #include "plugins/grasp-oneshot/grasp_output.h"
+#include "plugins/grasp-oneshot/lift_check.h"
 
 #include <chrono>
 #include <memory>
@@ -24,6 +25,13 @@ struct PlannerOptions {
    bool keep_above_support = true;         ///< the hand below Γ's lowest point (its support) is penetration
    double quality_weight = 0.0;            ///< w: rank by score per link + w ln(ε + 10⁻³); 0: by the score alone
    uint32_t max_grasps = 100;              ///< pushed at most (a query's max_grasps overrides)
+   LiftCheckOptions lift_check;            ///< the best few tried in simulation on a stand-in of Γ (count 0: not)
+};
+
+/// @brief What a plan says about itself besides its grasps.
+struct PlanReport {
+   bool time_cut = false;                  ///< the deadline cut the search (the grasps then depend on the machine's speed)
+   std::vector<std::string> lift_checks;   ///< one line per grasp the lift check tried, in the order tried
 };
 
 /// @brief The hand, the models and the collision shapes; plans on clouds. [instance-thread]
@@ -34,10 +42,10 @@ public:
    ~Planner();
 
    /// @brief Grasps on `cloud`, best first, at most `max_grasps` (0: the options' count). An empty
-   /// cloud, or one without a single density sample, gives none. `time_cut`, when given, tells
-   /// whether the deadline cut the search (the grasps then depend on the machine's speed).
+   /// cloud, or one without a single density sample, gives none. `report`, when given, says whether
+   /// the deadline cut the search and what the lift check saw.
    std::vector<GraspRecord> plan(const std::vector<FeaturePoint> &cloud, uint64_t seed, uint32_t max_grasps,
-                                 std::chrono::steady_clock::time_point deadline, bool *time_cut = nullptr) const;
+                                 std::chrono::steady_clock::time_point deadline, PlanReport *report = nullptr) const;
 
    const HandModel &hand() const noexcept { return hand_; }
    const std::vector<GraspModel> &models() const noexcept { return models_; }

@@ -3,7 +3,8 @@ target_sources(gaze_core_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/test_query_density.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_grasp_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_grasp_oneshot_plugin.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_cloud_collision.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_cloud_collision.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_lift_check.cpp)
 target_link_libraries(gaze_core_tests PRIVATE gaze_grasp_oneshot_core)
 target_compile_definitions(gaze_core_tests PRIVATE
   GAZE_TEST_ONESHOT_PLUGIN="$<TARGET_FILE:gaze_grasp_oneshot>"

@@ -180,6 +180,34 @@ TEST_F(OneShotPlugin, QualityWeightAddsWLogEpsilonToTheScoreAndReranks) {
    EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"quality_weight": -1})"), Error);
 }
 
+TEST_F(OneShotPlugin, TheLiftCheckMovesTheFirstGraspThatLiftsItsStandInToTheFront) {
+   // The same search with and without the check: the same grasps; the first of the best 4 that
+   // lifts Γ's stand-in in MuJoCo gains the weight and comes first, the others keep their order.
+   // On seed 12 the best three do not lift their stand-in and the fourth does.
+   const char *base = R"("profile": "fast", "seeds": 60, "selected": 30, "time_limit": 1000)";
+   const auto plain = host_.create("gaze.grasp.oneshot", (std::string("{") + base + "}").c_str());
+   const auto checked = host_.create("gaze.grasp.oneshot", (std::string("{") + base + R"(, "lift_check": 4})").c_str());
+   const std::vector<OwnedGrasp> a = plan(*plain, 12), b = plan(*checked, 12);
+   ASSERT_EQ(a.size(), b.size());
+   ASSERT_GE(a.size(), 4u);
+   const auto same = [](const OwnedGrasp &x, const OwnedGrasp &y) {
+      return std::memcmp(&x.view().trajectory.waypoints[0].wrist, &y.view().trajectory.waypoints[0].wrist, sizeof(gaze_pose_t)) == 0;
+   };
+   size_t lifted = a.size();
+   for (size_t i = 0; i < 4; ++i)
+      if (same(b[0], a[i])) lifted = i;
+   ASSERT_EQ(lifted, 3u) << "the first grasp is the fourth best";
+   EXPECT_NEAR(b[0].view().log_likelihood, a[lifted].view().log_likelihood + 100.0, 1e-9);
+   for (size_t i = 0, j = 1; i < a.size(); ++i) {
+      if (i == lifted) continue;
+      ASSERT_TRUE(same(a[i], b[j])) << i;
+      EXPECT_EQ(a[i].view().log_likelihood, b[j].view().log_likelihood);
+      ++j;
+   }
+   EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check_mass": 0})"), Error);
+   EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check": -1})"), Error);
+}
+
 TEST_F(OneShotPlugin, AnEmptyCloudIsNoGraspAndBadConfigsAreRefused) {
    const auto s = host_.create("gaze.grasp.oneshot", "{}");
    gaze_cloud_t empty{};
