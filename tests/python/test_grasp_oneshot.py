@@ -55,7 +55,7 @@ class OneShotPlanTest(unittest.TestCase):
         scores = [g.log_likelihood for g in self.grasps]
         self.assertEqual(scores, sorted(scores, reverse=True))
         for g in self.grasps:
-            self.assertIn(g.grasp_type, ("power", "pinch"))
+            self.assertIn(g.grasp_type, ("power", "pinch", "top_pinch"))
             self.assertGreaterEqual(len(g.trajectory), 10)
             self.assertGreater(len(g.contacts), 0)
             self.assertAlmostEqual(sum(c.weight for c in g.contacts), 1.0, places=6)
