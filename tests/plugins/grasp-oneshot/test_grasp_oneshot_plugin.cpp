@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <utility>
 
 namespace gaze {
 namespace {
@@ -55,6 +57,17 @@ protected:
       q.seed = seed;
       q.max_grasps = 40;
       return plan_grasps(s, q);
+   }
+   /// The same small search planned on `seed` without and with the config keys `extra`.
+   std::pair<std::vector<OwnedGrasp>, std::vector<OwnedGrasp>> without_and_with(const char *extra, uint64_t seed) {
+      const std::string base = R"({"profile": "fast", "seeds": 60, "selected": 30, "time_limit": 1000)";
+      const auto plain = host_.create("gaze.grasp.oneshot", (base + "}").c_str());
+      const auto changed = host_.create("gaze.grasp.oneshot", (base + ", " + extra + "}").c_str());
+      return {plan(*plain, seed), plan(*changed, seed)};
+   }
+   /// Whether two grasps start their reach at the same wrist pose, bit for bit (the same grasp).
+   static bool same_grasp(const OwnedGrasp &x, const OwnedGrasp &y) {
+      return std::memcmp(&x.view().trajectory.waypoints[0].wrist, &y.view().trajectory.waypoints[0].wrist, sizeof(gaze_pose_t)) == 0;
    }
    PluginHost host_;
    HandModel hand_ = HandModel::load(GAZE_TEST_HAND_FILE);
@@ -158,18 +171,15 @@ TEST_F(OneShotPlugin, TheThreadCountChangesNoGrasp) {
 TEST_F(OneShotPlugin, QualityWeightAddsWLogEpsilonToTheScoreAndReranks) {
    // The same search with and without ε as an expert: the same grasps, each scored
    // log_likelihood + w ln(ε + 10⁻³) (ε 0 where it was not computed), best first by that.
-   const char *base = R"("profile": "fast", "seeds": 60, "selected": 30, "time_limit": 1000)";
-   const auto plain = host_.create("gaze.grasp.oneshot", (std::string("{") + base + "}").c_str());
-   const auto weighted = host_.create("gaze.grasp.oneshot", (std::string("{") + base + R"(, "quality_weight": 2})").c_str());
-   const std::vector<OwnedGrasp> a = plan(*plain, 9), b = plan(*weighted, 9);
+   const auto [a, b] = without_and_with(R"("quality_weight": 2)", 9);
    ASSERT_EQ(a.size(), b.size());
    ASSERT_FALSE(a.empty());
    size_t matched = 0;
    for (const OwnedGrasp &owned : b) {
       const gaze_grasp_t gb = owned.view();
       for (const OwnedGrasp &other : a) {
+         if (!same_grasp(owned, other)) continue;
          const gaze_grasp_t ga = other.view();
-         if (std::memcmp(&ga.trajectory.waypoints[0].wrist, &gb.trajectory.waypoints[0].wrist, sizeof(gaze_pose_t)) != 0) continue;
          const double epsilon = std::isfinite(ga.quality) ? ga.quality : 0.0;
          EXPECT_NEAR(gb.log_likelihood, ga.log_likelihood + 2 * std::log(epsilon + 1e-3), 1e-9);
          ++matched;
@@ -184,23 +194,17 @@ TEST_F(OneShotPlugin, TheLiftCheckMovesTheFirstGraspThatLiftsItsStandInToTheFron
    // The same search with and without the check: the same grasps; the first of the best 4 that
    // lifts Γ's stand-in in MuJoCo gains the weight and comes first, the others keep their order.
    // On seed 12 the best three do not lift their stand-in and the fourth does.
-   const char *base = R"("profile": "fast", "seeds": 60, "selected": 30, "time_limit": 1000)";
-   const auto plain = host_.create("gaze.grasp.oneshot", (std::string("{") + base + "}").c_str());
-   const auto checked = host_.create("gaze.grasp.oneshot", (std::string("{") + base + R"(, "lift_check": 4})").c_str());
-   const std::vector<OwnedGrasp> a = plan(*plain, 12), b = plan(*checked, 12);
+   const auto [a, b] = without_and_with(R"("lift_check": 4)", 12);
    ASSERT_EQ(a.size(), b.size());
    ASSERT_GE(a.size(), 4u);
-   const auto same = [](const OwnedGrasp &x, const OwnedGrasp &y) {
-      return std::memcmp(&x.view().trajectory.waypoints[0].wrist, &y.view().trajectory.waypoints[0].wrist, sizeof(gaze_pose_t)) == 0;
-   };
    size_t lifted = a.size();
    for (size_t i = 0; i < 4; ++i)
-      if (same(b[0], a[i])) lifted = i;
+      if (same_grasp(b[0], a[i])) lifted = i;
    ASSERT_EQ(lifted, 3u) << "the first grasp is the fourth best";
    EXPECT_NEAR(b[0].view().log_likelihood, a[lifted].view().log_likelihood + 100.0, 1e-9);
    for (size_t i = 0, j = 1; i < a.size(); ++i) {
       if (i == lifted) continue;
-      ASSERT_TRUE(same(a[i], b[j])) << i;
+      ASSERT_TRUE(same_grasp(a[i], b[j])) << i;
       EXPECT_EQ(a[i].view().log_likelihood, b[j].view().log_likelihood);
       ++j;
    }
