@@ -21,7 +21,7 @@ namespace gaze::oneshot {
 /// @brief What the check tries and how it weighs the verdict.
 struct LiftCheckOptions {
    uint32_t count = 0;     ///< the best this many grasps may be tried (until one lifts); 0: no check
-   double mass = 0.3;      ///< kg assumed for the object (the paper objects weigh 0.05–0.5)
+   double mass = 0.3;      ///< kg assumed for the object (the paper objects weigh 0.06–0.35, docs/objects.md)
    double cell = 0.005;    ///< m, the edge of Γ's cells that become boxes
    double weight = 100.0;  ///< added to the score of the first grasp that lifted its stand-in; 0: a measurement (all tried)
    uint32_t threads = 1;   ///< lift tests run at once (each its own MuJoCo model); 0: the hardware's
@@ -31,7 +31,7 @@ struct LiftCheckOptions {
 struct LiftCheckVerdict {
    bool tried = false;   ///< false: beyond `count`, or the deadline had passed
    bool lifted = false;
-   std::string reason;   ///< the lift test's reason ("lifted", "dropped: …")
+   std::string reason;   ///< the lift test's reason ("lifted", "the object rose 0.0 mm of 150 mm", …)
 };
 
 /// @brief The verdicts of one plan's check.
@@ -49,7 +49,7 @@ struct LiftCheckResult {
 /// unless `weight` is 0: then all of the first `count` are tried (the verdicts can only be reported).
 /// @throws Error GAZE_ERROR_INVALID_ARGUMENT from object_from_points() for a bad cloud or options.
 LiftCheckResult check_lifts(const HandModel &hand, const std::vector<Eigen::Vector3d> &cloud,
-                                          const std::vector<GraspRecord> &grasps, const LiftCheckOptions &options,
-                                          std::chrono::steady_clock::time_point deadline);
+                            const std::vector<GraspRecord> &grasps, const LiftCheckOptions &options,
+                            std::chrono::steady_clock::time_point deadline);
 
 } // namespace gaze::oneshot
