@@ -53,34 +53,29 @@ bool triangle_overlaps_box(const Eigen::Vector3d &v0, const Eigen::Vector3d &v1,
 /// interior or its centre lies inside the mesh.
 class Voxeliser {
 public:
-   Voxeliser(const TriangleMesh &mesh, const Aabb &bounds, int longest_cells) : mesh_(mesh), origin_(bounds.min) {
+   Voxeliser(const TriangleMesh &mesh, const Aabb &bounds, int longest_cells) : mesh_(mesh) {
+      grid_.origin = bounds.min;
       const Eigen::Vector3d extent = bounds.size();
       const double h = extent.maxCoeff() / longest_cells;
       for (int k = 0; k < 3; ++k) {
-         n_[k] = std::max(1, static_cast<int>(std::lround(extent[k] / h)));
-         cell_[k] = extent[k] / n_[k];
+         grid_.counts[k] = std::max(1, static_cast<int>(std::lround(extent[k] / h)));
+         grid_.cell[k] = extent[k] / grid_.counts[k];
       }
-      solid_.assign(static_cast<size_t>(n_[0]) * n_[1] * n_[2], 0);
+      grid_.solid.assign(static_cast<size_t>(grid_.counts[0]) * grid_.counts[1] * grid_.counts[2], 0);
       mark_surface();
       mark_inside();
    }
 
-   const std::array<int, 3> &counts() const { return n_; }
-   const Eigen::Vector3d &cell() const { return cell_; }
-   const Eigen::Vector3d &origin() const { return origin_; }
-   const std::vector<char> &solid() const { return solid_; }
+   const VoxelGrid &grid() const { return grid_; }
 
 private:
-   size_t index(int i, int j, int k) const {
-      return static_cast<size_t>(i) + static_cast<size_t>(n_[0]) * (static_cast<size_t>(j) + static_cast<size_t>(n_[1]) * k);
-   }
    int cell_of(double v, int k) const {
-      return std::clamp(static_cast<int>(std::floor((v - origin_[k]) / cell_[k])), 0, n_[k] - 1);
+      return std::clamp(static_cast<int>(std::floor((v - grid_.origin[k]) / grid_.cell[k])), 0, grid_.counts[k] - 1);
    }
 
    void mark_surface() {
       // Shrunk by a hair so a face lying on a voxel's side (a box on grid lines) does not claim it.
-      const Eigen::Vector3d half = cell_ / 2 * (1 - 1e-9);
+      const Eigen::Vector3d half = grid_.cell / 2 * (1 - 1e-9);
       for (size_t t = 0; t < mesh_.triangle_count(); ++t) {
          const Eigen::Vector3d a = vertex(mesh_, mesh_.triangles[3 * t]), b = vertex(mesh_, mesh_.triangles[3 * t + 1]),
                                c = vertex(mesh_, mesh_.triangles[3 * t + 2]);
@@ -88,8 +83,8 @@ private:
          for (int k = cell_of(lo.z(), 2); k <= cell_of(hi.z(), 2); ++k)
             for (int j = cell_of(lo.y(), 1); j <= cell_of(hi.y(), 1); ++j)
                for (int i = cell_of(lo.x(), 0); i <= cell_of(hi.x(), 0); ++i) {
-                  const Eigen::Vector3d centre = origin_ + Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(cell_);
-                  if (triangle_overlaps_box(a - centre, b - centre, c - centre, half)) solid_[index(i, j, k)] = 1;
+                  const Eigen::Vector3d centre = grid_.origin + Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(grid_.cell);
+                  if (triangle_overlaps_box(a - centre, b - centre, c - centre, half)) grid_.solid[grid_.index(i, j, k)] = 1;
                }
       }
    }
@@ -98,13 +93,13 @@ private:
    /// where the winding number of the crossings below is positive. A column whose crossings do not
    /// balance (an open mesh) has no inside.
    void mark_inside() {
-      std::vector<std::vector<uint32_t>> bins(static_cast<size_t>(n_[0]) * n_[1]);
+      std::vector<std::vector<uint32_t>> bins(static_cast<size_t>(grid_.counts[0]) * grid_.counts[1]);
       for (size_t t = 0; t < mesh_.triangle_count(); ++t) {
          Aabb box;
          for (int c = 0; c < 3; ++c) box.extend(vertex(mesh_, mesh_.triangles[3 * t + c]));
          for (int j = cell_of(box.min.y(), 1); j <= cell_of(box.max.y(), 1); ++j)
             for (int i = cell_of(box.min.x(), 0); i <= cell_of(box.max.x(), 0); ++i)
-               bins[static_cast<size_t>(i) + static_cast<size_t>(n_[0]) * j].push_back(static_cast<uint32_t>(t));
+               bins[static_cast<size_t>(i) + static_cast<size_t>(grid_.counts[0]) * j].push_back(static_cast<uint32_t>(t));
       }
       // Off the centre by independent irrational fractions of a cell (√2, √3 thousandths): no line
       // with rational coefficients, such as the diagonal of a face on round coordinates, runs exactly
@@ -114,11 +109,11 @@ private:
          return (qx - px) * (ry - py) - (qy - py) * (rx - px);
       };
       std::vector<std::pair<double, int>> hits;
-      for (int j = 0; j < n_[1]; ++j)
-         for (int i = 0; i < n_[0]; ++i) {
-            const double x = origin_.x() + (i + 0.5 + jitter_x) * cell_.x(), y = origin_.y() + (j + 0.5 + jitter_y) * cell_.y();
+      for (int j = 0; j < grid_.counts[1]; ++j)
+         for (int i = 0; i < grid_.counts[0]; ++i) {
+            const double x = grid_.origin.x() + (i + 0.5 + jitter_x) * grid_.cell.x(), y = grid_.origin.y() + (j + 0.5 + jitter_y) * grid_.cell.y();
             hits.clear();
-            for (uint32_t t : bins[static_cast<size_t>(i) + static_cast<size_t>(n_[0]) * j]) {
+            for (uint32_t t : bins[static_cast<size_t>(i) + static_cast<size_t>(grid_.counts[0]) * j]) {
                const Eigen::Vector3d a = vertex(mesh_, mesh_.triangles[3 * t]), b = vertex(mesh_, mesh_.triangles[3 * t + 1]),
                                      c = vertex(mesh_, mesh_.triangles[3 * t + 2]);
                const double d = orient(a.x(), a.y(), b.x(), b.y(), c.x(), c.y());
@@ -135,30 +130,21 @@ private:
             if (total != 0) continue;
             int winding = 0;
             size_t next = 0;
-            for (int k = 0; k < n_[2]; ++k) {
-               const double z = origin_.z() + (k + 0.5) * cell_.z();
+            for (int k = 0; k < grid_.counts[2]; ++k) {
+               const double z = grid_.origin.z() + (k + 0.5) * grid_.cell.z();
                while (next < hits.size() && hits[next].first <= z) winding += hits[next++].second;
-               if (winding > 0) solid_[index(i, j, k)] = 1;
+               if (winding > 0) grid_.solid[grid_.index(i, j, k)] = 1;
             }
          }
    }
 
    const TriangleMesh &mesh_;
-   Eigen::Vector3d origin_;
-   Eigen::Vector3d cell_;
-   std::array<int, 3> n_{};
-   std::vector<char> solid_;
+   VoxelGrid grid_;
 };
 
 std::vector<ConvexPiece> voxel_pieces(const TriangleMesh &mesh, const Aabb &bounds, size_t max_boxes) {
    for (int cells = kFinestCells; cells >= 1; cells = std::min(cells - 1, static_cast<int>(cells * 0.85))) {
-      const Voxeliser voxels(mesh, bounds, cells);
-      VoxelGrid grid;
-      grid.origin = voxels.origin();
-      grid.cell = voxels.cell();
-      grid.counts = voxels.counts();
-      grid.solid = voxels.solid();
-      std::vector<ConvexPiece> pieces = voxel_box_pieces(grid);
+      std::vector<ConvexPiece> pieces = voxel_box_pieces(Voxeliser(mesh, bounds, cells).grid());
       if (pieces.empty()) return {};
       if (pieces.size() > max_boxes && cells > 1) continue;
       return pieces;
