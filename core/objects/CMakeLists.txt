@@ -10,6 +10,7 @@ target_sources(gaze_core_geometry PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/voxel_boxes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/object_from_mesh.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/object_from_points.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/object_from_points.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cloud_surface.cpp)
 # object_model.h and mesh_geometry.h use Eigen; mesh_file.cpp reads PLY through core/io.
 target_link_libraries(gaze_core_geometry PUBLIC Eigen3::Eigen)
