@@ -15,14 +15,19 @@ __all__ = ["gaze", "run", "lift_log"]
 
 LIFT_ACCOUNT = "execute_grasp: "
 FIRST_PHASE = "approach: "
+LIFT_CHECK = "lift check: "
 
 
-def lift_log(accounts):
+def lift_log(accounts, checks=None):
     """A gaze.Context log callback (with log_level DEBUG): appends each of gaze.robot.sim's lift
     accounts to `accounts` without the verdict the outcome already has ("approach: moved …; close:
-    …", docs/robot-sim.md) and prints warnings and errors to stderr as the default log would."""
+    …", docs/robot-sim.md), each line of gaze.grasp.oneshot's lift check ("lift check: grasp 0 by
+    score …", docs/grasping.md) to `checks` when given, and prints warnings and errors to stderr as
+    the default log would."""
     def log(severity, source, message):
-        if severity == gaze.LogSeverity.DEBUG and message.startswith(LIFT_ACCOUNT):
+        if checks is not None and severity == gaze.LogSeverity.INFO and LIFT_CHECK in message:
+            checks.append(message[message.index(LIFT_CHECK):])
+        elif severity == gaze.LogSeverity.DEBUG and message.startswith(LIFT_ACCOUNT):
             # The line is "execute_grasp: <verdict>; approach: …": keep the phases.
             _, found, phases = message.partition("; " + FIRST_PHASE)
             accounts.append(FIRST_PHASE + phases if found else message[len(LIFT_ACCOUNT):])

@@ -14,7 +14,8 @@ Prints a Markdown table (one row per object) and the totals. With --top N > 1 a 
 many of the N best grasps lift (the first is what the totals count). --records appends one JSON line
 per executed grasp (fsync'd as it is written): its cloud, rank and planner's numbers, the contact
 summaries below, the outcome, and the robot's account of the lift's phases (where the object went
-and how hard the hand gripped it after each phase; docs/robot-sim.md).
+and how hard the hand gripped it after each phase; docs/robot-sim.md); the line of rank 0 also has
+the planner's lift-check lines when it ran the check (oneshot's `lift_check`, docs/grasping.md).
 """
 
 import argparse
@@ -46,11 +47,13 @@ def world_from_views(ctx, scene, hand, views, indices):
     return world
 
 
-def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, accounts):
+def trial(ctx, scene, hand, views, indices, top, seed, planner_id, config, accounts, checks):
     """([(grasp, outcome, phase account or None)] of the `top` best grasps, grasp count, planning
-    seconds) on the cloud of `indices`. `accounts` is the list the context's log (cli.lift_log)
-    appends the robot's accounts to; it stays empty when the log is not at debug level."""
+    seconds) on the cloud of `indices`. `accounts` and `checks` are the lists the context's log
+    (cli.lift_log) appends the robot's accounts and the planner's lift-check lines to; they stay
+    empty when the log is not at debug level."""
     world = world_from_views(ctx, scene, hand, views, indices)
+    checks.clear()
     try:
         planner = ctx.create(planner_id, config)
         started = time.monotonic()
@@ -76,8 +79,9 @@ def contact_summary(grasp):
             "mean_normal_length": math.sqrt(sum(v * v for v in mean))}
 
 
-def record_line(planner, name, cloud, indices, seed, rank, grasp, outcome, phases):
-    """One --records line; `planner` is (component id, config)."""
+def record_line(planner, name, cloud, indices, seed, rank, grasp, outcome, phases, checks):
+    """One --records line; `planner` is (component id, config); `checks`, the plan's lift-check
+    lines, go with rank 0 only."""
     numbers = grasp.to_dict()  # its NaNs are already None
     return {"planner": planner[0], "config": planner[1], "object": name, "cloud": cloud, "views": indices,
             "seed": seed, "rank": rank,
@@ -86,7 +90,8 @@ def record_line(planner, name, cloud, indices, seed, rank, grasp, outcome, phase
             "result": outcome.result, "reason": outcome.reason, "lifted_height": outcome.lifted_height,
             "slip_translation": outcome.slip_translation, "slip_rotation": outcome.slip_rotation,
             "contacts_before_closure": outcome.contacts_before_closure,
-            "displacement_before_closure": outcome.displacement_before_closure, "phases": phases}
+            "displacement_before_closure": outcome.displacement_before_closure, "phases": phases,
+            **({"lift_checks": list(checks)} if rank == 0 and checks else {})}
 
 
 def cell(outcomes):
@@ -138,8 +143,8 @@ def main(argv=None):
     print("|---|---|---|---|---|")
     lifted = {"complete": 0, "single": 0}
 
-    accounts = []
-    with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=lift_log(accounts),
+    accounts, checks = [], []
+    with gaze.Context(load_default=not args.plugins, plugins=args.plugins, log=lift_log(accounts, checks),
                       log_level=gaze.LogSeverity.DEBUG if records else gaze.LogSeverity.WARNING) as ctx:
         views = gaze.hemisphere_views(centre=VIEW_CENTRE)
         for name in args.objects:
@@ -147,11 +152,11 @@ def main(argv=None):
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
-                                                args.planner, config, accounts)
+                                                args.planner, config, accounts, checks)
                 lifted[key] += bool(outcomes and outcomes[0][1].lifted)
                 for rank, (grasp, outcome, account) in enumerate(outcomes if records else ()):
                     line = record_line((args.planner, config), name, key, indices, args.seed,
-                                       rank, grasp, outcome, account)
+                                       rank, grasp, outcome, account, checks)
                     records.write(json.dumps(line) + "\n")
                     records.flush()
                     os.fsync(records.fileno())

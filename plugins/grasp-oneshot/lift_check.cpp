@@ -1,6 +1,7 @@
 #include "plugins/grasp-oneshot/lift_check.h"
 
 #include "core/common/parallel_for.h"
+#include "core/objects/cloud_surface.h"
 #include "core/objects/object_from_points.h"
 #include "plugins/robot-sim/lift_test.h"
 
@@ -9,14 +10,15 @@
 namespace gaze::oneshot {
 
 LiftCheckResult check_lifts(const HandModel &hand, const std::vector<Eigen::Vector3d> &cloud,
-                            const std::vector<GraspRecord> &grasps, const LiftCheckOptions &options,
+                            const std::vector<Eigen::Vector3d> &normals, const std::vector<GraspRecord> &grasps, const LiftCheckOptions &options,
                             std::chrono::steady_clock::time_point deadline) {
    LiftCheckResult result;
    result.verdicts.resize(grasps.size());
    const size_t tried = std::min<size_t>(options.count, grasps.size());
    if (tried == 0 || cloud.empty()) return result;
    // Γ stands on the table, the plane z = 0 of the ABI's world frame (gaze/types.h).
-   const CloudObject stand_in = object_from_points(cloud, 0.0, "gamma", options.mass, options.cell);
+   const CloudObject stand_in =
+      object_from_points(settle_on_surface(cloud, normals, options.smoothing, options.inset), 0.0, "gamma", options.mass, options.cell);
    gaze_pose_t placed{};
    placed.position = {stand_in.origin.x(), stand_in.origin.y(), stand_in.origin.z()};
    placed.orientation.w = 1.0;
@@ -33,6 +35,8 @@ LiftCheckResult check_lifts(const HandModel &hand, const std::vector<Eigen::Vect
          verdict.tried = true;
          verdict.lifted = outcome.lifted;
          verdict.reason = outcome.reason;
+         verdict.slip_translation = outcome.slip_translation;
+         verdict.slip_rotation = outcome.slip_rotation;
       });
       for (size_t i = first; i < first + count; ++i) {
          if (!result.verdicts[i].tried) result.cut = true;

@@ -59,6 +59,10 @@ const gaze_param_descriptor_t kParams[] = {
     "the best this many grasps are tried, until one lifts, by the MuJoCo lift test on a stand-in built from Γ; 0: no check"},
    {"lift_check_mass", GAZE_PARAM_NUMBER, "0.3", 0.001, 100, nullptr, "kg the stand-in weighs"},
    {"lift_check_cell", GAZE_PARAM_NUMBER, "0.005", 0.001, 0.1, nullptr, "edge of Γ's cells that become the stand-in's boxes, metres"},
+   {"lift_check_smoothing", GAZE_PARAM_NUMBER, "0.006", 0, 0.05, nullptr,
+    "radius over which Γ's points are settled onto their surface before they become the stand-in, metres; 0: as seen"},
+   {"lift_check_inset", GAZE_PARAM_NUMBER, "0.0025", 0, 0.05, nullptr,
+    "metres Γ's points then move into the object (half a cell puts the cells' outer faces on the surface, on average)"},
    {"lift_check_weight", GAZE_PARAM_NUMBER, "100", 0, 1e6, nullptr,
     "added to the score of the first grasp that lifted the stand-in; 0: all are tried and only reported"},
    {"time_limit", GAZE_PARAM_NUMBER, "30", 0.001, 1e5, nullptr, "seconds of wall time when the query gives none"},
@@ -157,6 +161,8 @@ PlannerOptions planner_options(const nlohmann::json &config) {
    o.lift_check.count = count(config, "lift_check", 0);
    o.lift_check.mass = number(config, "lift_check_mass", o.lift_check.mass);
    o.lift_check.cell = number(config, "lift_check_cell", o.lift_check.cell);
+   o.lift_check.smoothing = number(config, "lift_check_smoothing", o.lift_check.smoothing);
+   o.lift_check.inset = number(config, "lift_check_inset", o.lift_check.inset);
    o.lift_check.weight = number(config, "lift_check_weight", o.lift_check.weight);
    o.lift_check.threads = g.threads;
    if (g.gamma_min > g.gamma_max) fail(GAZE_ERROR_CONFIG, "config key \"gamma_min\": above gamma_max");

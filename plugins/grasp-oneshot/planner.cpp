@@ -94,18 +94,25 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    if (options_.lift_check.count > 0 && !out.empty()) {
       // The first of the best few that lifts Γ's stand-in goes first: the verdict as one more
       // expert, of weight `weight`, for the one grasp it was asked of.
-      std::vector<Eigen::Vector3d> positions;
+      std::vector<Eigen::Vector3d> positions, normals;
       positions.reserve(cloud.size());
-      for (const FeaturePoint &p : cloud) positions.push_back(p.position);
-      const LiftCheckResult check = check_lifts(hand_, positions, out, options_.lift_check, deadline);
+      normals.reserve(cloud.size());
+      for (const FeaturePoint &p : cloud) {
+         positions.push_back(p.position);
+         normals.push_back(p.normal);
+      }
+      const LiftCheckResult check = check_lifts(hand_, positions, normals, out, options_.lift_check, deadline);
       if (report) {
          if (check.cut) report->time_cut = true;
          for (size_t i = 0; i < out.size(); ++i) {
             if (!check.verdicts[i].tried) continue;
-            char head[160];
+            const LiftCheckVerdict &v = check.verdicts[i];
+            char head[160], slip[96];
             std::snprintf(head, sizeof head, "lift check: grasp %zu by score (%s, score %.3f) on Γ's stand-in: ", i,
                           out[i].grasp_type.c_str(), out[i].log_likelihood);
-            report->lift_checks.push_back(head + check.verdicts[i].reason);
+            std::snprintf(slip, sizeof slip, " (slip %.1f mm, %.1f deg)", v.slip_translation * 1e3,
+                          v.slip_rotation * 180.0 / M_PI);
+            report->lift_checks.push_back(head + v.reason + slip);
          }
       }
       if (check.first_lifted >= 0) {

@@ -193,8 +193,9 @@ TEST_F(OneShotPlugin, QualityWeightAddsWLogEpsilonToTheScoreAndReranks) {
 TEST_F(OneShotPlugin, TheLiftCheckMovesTheFirstGraspThatLiftsItsStandInToTheFront) {
    // The same search with and without the check: the same grasps; the first of the best 4 that
    // lifts Γ's stand-in in MuJoCo gains the weight and comes first, the others keep their order.
-   // On seed 12 the best three do not lift their stand-in and the fourth does.
-   const auto [a, b] = without_and_with(R"("lift_check": 4)", 12);
+   // On seed 12, with the stand-in built from Γ's points as seen (no settling, no inset), the best
+   // three do not lift it and the fourth does.
+   const auto [a, b] = without_and_with(R"("lift_check": 4, "lift_check_smoothing": 0, "lift_check_inset": 0)", 12);
    ASSERT_EQ(a.size(), b.size());
    ASSERT_GE(a.size(), 4u);
    size_t lifted = a.size();
@@ -210,6 +211,8 @@ TEST_F(OneShotPlugin, TheLiftCheckMovesTheFirstGraspThatLiftsItsStandInToTheFron
    }
    EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check_mass": 0})"), Error);
    EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check": -1})"), Error);
+   EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check_smoothing": -0.001})"), Error);
+   EXPECT_THROW(host_.create("gaze.grasp.oneshot", R"({"lift_check_inset": "half a cell"})"), Error);
 }
 
 TEST_F(OneShotPlugin, AnEmptyCloudIsNoGraspAndBadConfigsAreRefused) {

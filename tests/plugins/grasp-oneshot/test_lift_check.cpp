@@ -50,11 +50,12 @@ protected:
       LiftCheckOptions o;
       o.count = count;
       o.threads = threads;
-      return check_lifts(hand_, cloud_, g, o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+      return check_lifts(hand_, cloud_, normals_, g, o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
    }
 
    HandModel hand_ = HandModel::load(GAZE_TEST_HAND_FILE);
-   std::vector<Vector3d> cloud_ = gaze::sim::can_cloud(0.033, 0.122, 0.003);
+   std::vector<Vector3d> cloud_, normals_;
+   void SetUp() override { gaze::sim::can_cloud(0.033, 0.122, 0.003, cloud_, normals_); }
 };
 
 TEST_F(LiftCheck, TheFirstGraspThatLiftsTheStandInEndsTheCheck) {
@@ -86,7 +87,7 @@ TEST_F(LiftCheck, WithWeightZeroEveryGraspIsTriedForTheRecord) {
    LiftCheckOptions o;
    o.count = 3;
    o.weight = 0.0;
-   const LiftCheckResult r = check_lifts(hand_, cloud_, grasps({true, false, true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true, false, true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
    EXPECT_EQ(r.first_lifted, 0);
    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(r.verdicts[i].tried) << i;
    EXPECT_FALSE(r.verdicts[1].lifted);
@@ -113,14 +114,14 @@ TEST_F(LiftCheck, TheStandInStandsWhereTheCloudIs) {
    g.push_back(record_of(hand_, there));
    LiftCheckOptions o;
    o.count = 2;
-   const LiftCheckResult r = check_lifts(hand_, moved, g, o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const LiftCheckResult r = check_lifts(hand_, moved, normals_, g, o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
    EXPECT_EQ(r.first_lifted, 1) << r.verdicts[0].reason << "; " << r.verdicts[1].reason;
 }
 
 TEST_F(LiftCheck, APassedDeadlineTriesNothingAndSaysItWasCut) {
    LiftCheckOptions o;
    o.count = 2;
-   const LiftCheckResult r = check_lifts(hand_, cloud_, grasps({true, true}), o, std::chrono::steady_clock::now());
+   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true, true}), o, std::chrono::steady_clock::now());
    EXPECT_TRUE(r.cut);
    EXPECT_EQ(r.first_lifted, -1);
    EXPECT_FALSE(r.verdicts[0].tried);
@@ -131,7 +132,16 @@ TEST_F(LiftCheck, ABadStandInIsAnErrorNamingIt) {
    o.count = 1;
    o.mass = -1;
    EXPECT_TRUE(gaze::test::throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"object_from_points", "mass"}, [&] {
-      check_lifts(hand_, cloud_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(1));
+      check_lifts(hand_, cloud_, normals_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(1));
+   }));
+}
+
+TEST_F(LiftCheck, NormalsThatDoNotMatchThePointsAreAnErrorNamingThem) {
+   LiftCheckOptions o;
+   o.count = 1;
+   const std::vector<Vector3d> fewer(normals_.begin(), normals_.end() - 1);
+   EXPECT_TRUE(gaze::test::throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"settle_on_surface", "normals"}, [&] {
+      check_lifts(hand_, cloud_, fewer, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(1));
    }));
 }
 

@@ -11,18 +11,28 @@
 
 namespace gaze::sim {
 
-inline std::vector<Eigen::Vector3d> can_cloud(double radius, double height, double spacing) {
-   std::vector<Eigen::Vector3d> points;
+/// @brief The points and, beside them, their normals out of the can (radial on the side, up on the lid).
+inline void can_cloud(double radius, double height, double spacing, std::vector<Eigen::Vector3d> &points,
+                      std::vector<Eigen::Vector3d> &normals) {
    const int around = static_cast<int>(std::ceil(2 * M_PI * radius / spacing));
    const int up = static_cast<int>(std::ceil(height / spacing));
    for (int k = 0; k <= up; ++k)
       for (int a = 0; a < around; ++a) {
          const double t = 2 * M_PI * a / around;
          points.emplace_back(radius * std::cos(t), radius * std::sin(t), height * k / up);
+         normals.emplace_back(std::cos(t), std::sin(t), 0.0);
       }
    for (double x = -radius; x <= radius; x += spacing)
       for (double y = -radius; y <= radius; y += spacing)
-         if (x * x + y * y < radius * radius) points.emplace_back(x, y, height);
+         if (x * x + y * y < radius * radius) {
+            points.emplace_back(x, y, height);
+            normals.emplace_back(0.0, 0.0, 1.0);
+         }
+}
+
+inline std::vector<Eigen::Vector3d> can_cloud(double radius, double height, double spacing) {
+   std::vector<Eigen::Vector3d> points, normals;
+   can_cloud(radius, height, spacing, points, normals);
    return points;
 }
 
