@@ -45,6 +45,7 @@ class GraspTableTest(unittest.TestCase):
             for r in mine:
                 self.assertEqual((r["planner"], r["config"]), ("gaze.grasp.oneshot", {"profile": "fast"}))
                 self.assertEqual(r["object"], "coke")
+                self.assertNotIn("lift_checks", r)  # no check without the option
                 self.assertEqual(r["seed"], 7)
                 self.assertEqual(r["views"], [0] if cloud == "single" else [0, 17])
                 self.assertGreater(r["links_in_contact"], 0)
@@ -57,6 +58,24 @@ class GraspTableTest(unittest.TestCase):
         lifted = [r for r in records if r["rank"] == 0 and r["result"] == "lifted"]
         self.assertEqual(totals, "top grasp lifted: complete %d/1, single view %d/1" % (
             sum(r["cloud"] == "complete" for r in lifted), sum(r["cloud"] == "single" for r in lifted)))
+
+    def test_the_lift_checks_lines_go_with_the_first_grasps_record(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "lifts.jsonl")
+            self.run_table("--top", "2", "--records", path, "--config", '{"profile": "fast", "lift_check": 2}')
+            with open(path, encoding="utf-8") as f:
+                records = [json.loads(line) for line in f]
+        for cloud in ("complete", "single"):
+            first, second = [r for r in records if r["cloud"] == cloud]
+            self.assertNotIn("lift_checks", second)
+            checks = first["lift_checks"]
+            # One line a grasp tried, in order, until one lifts its stand-in; each with its slip.
+            self.assertTrue(1 <= len(checks) <= 2, checks)
+            for i, line in enumerate(checks):
+                self.assertTrue(line.startswith("lift check: grasp %d by score (" % i), line)
+                self.assertRegex(line, r" \(slip \d+\.\d mm, \d+\.\d deg\)$")
+            if len(checks) == 2:
+                self.assertNotRegex(checks[0], r": lifted \(slip")
 
     def test_a_records_file_that_cannot_be_opened_is_named(self):
         err = io.StringIO()
