@@ -2,10 +2,12 @@
 // the full protocol (6.1 s simulated) at the default timestep 0.002 s. The baseline is the same test at
 // timestep 0.001 s (the finer step the settings were checked against), not another implementation.
 // Then the same grasp on the can's stand-in (core/objects/object_from_points.h, what oneshot's lift
-// check executes; docs/grasping.md) built from a 3 mm sampling of its side and lid, against the test
-// on the true can: the check's cost per grasp.
+// check executes; docs/grasping.md) built from a 3 mm sampling of its side and lid, settled and inset
+// as the check's defaults do (core/objects/cloud_surface.h), against the test on the true can: the
+// check's cost per grasp.
 #include "bench_timer.h"
 
+#include "core/objects/cloud_surface.h"
 #include "core/objects/object_from_points.h"
 #include "core/objects/paper_objects.h"
 #include "plugins/robot-sim/lift_test.h"
@@ -13,6 +15,7 @@
 #include "tests/plugins/robot-sim/side_grasp.h"
 
 #include <cstdio>
+#include <vector>
 
 int main() {
    using namespace gaze;
@@ -31,7 +34,9 @@ int main() {
                ours_ms, baseline_ms);
    bench::print_bench("lift_test", ours_ms, baseline_ms);
 
-   const CloudObject stand_in = object_from_points(sim::can_cloud(0.033, 0.122, 0.003), 0.0, "can", 0.3, 0.005);
+   std::vector<Eigen::Vector3d> points, normals;
+   sim::can_cloud(0.033, 0.122, 0.003, points, normals);
+   const CloudObject stand_in = object_from_points(settle_on_surface(points, normals, 0.006, 0.0025), 0.0, "can", 0.3, 0.005);
    const gaze_pose_t placed{{stand_in.origin.x(), stand_in.origin.y(), stand_in.origin.z()}, {0, 0, 0, 1}};
    int stand_in_lifted = 0;
    const double stand_in_ms =
