@@ -16,7 +16,8 @@ constexpr double kAgreeingCosine = 0.70710678118654752;  // 45°
 /// Cell coordinates packed in one key: 21 bits each cover ±1 million cells, kilometres at the radii used.
 uint64_t cell_key(long x, long y, long z) {
    constexpr uint64_t mask = (uint64_t{1} << 21) - 1;
-   return ((static_cast<uint64_t>(x) & mask) << 42) | ((static_cast<uint64_t>(y) & mask) << 21) | (static_cast<uint64_t>(z) & mask);
+   return ((static_cast<uint64_t>(x) & mask) << 42) | ((static_cast<uint64_t>(y) & mask) << 21) |
+          (static_cast<uint64_t>(z) & mask);
 }
 
 } // namespace

@@ -12,8 +12,8 @@
 namespace gaze {
 
 /// @brief Each of `points` moved along its normal onto the plane through the mean of its neighbours
-/// within `radius` m across its normal and along it whose normals agree with its own (angle under 45°, so the two sides of a thin
-/// wall and the faces at an edge stay apart), then `inset` m against its normal (into the object:
+/// (within `radius` m across its normal and along it) whose normals agree with its own (angle under
+/// 45°, so the two sides of a thin wall and the faces at an edge stay apart), then `inset` m against its normal (into the object:
 /// the normals point out of it). `normals` need not be unit; a point whose normal is zero stays
 /// where it is. radius 0 only insets.
 /// @throws Error GAZE_ERROR_INVALID_ARGUMENT when the counts differ, a point or a normal is not

@@ -10,15 +10,15 @@
 namespace gaze::oneshot {
 
 LiftCheckResult check_lifts(const HandModel &hand, const std::vector<Eigen::Vector3d> &cloud,
-                            const std::vector<Eigen::Vector3d> &normals, const std::vector<GraspRecord> &grasps, const LiftCheckOptions &options,
-                            std::chrono::steady_clock::time_point deadline) {
+                            const std::vector<Eigen::Vector3d> &normals, const std::vector<GraspRecord> &grasps,
+                            const LiftCheckOptions &options, std::chrono::steady_clock::time_point deadline) {
    LiftCheckResult result;
    result.verdicts.resize(grasps.size());
    const size_t tried = std::min<size_t>(options.count, grasps.size());
    if (tried == 0 || cloud.empty()) return result;
    // Γ stands on the table, the plane z = 0 of the ABI's world frame (gaze/types.h).
-   const CloudObject stand_in =
-      object_from_points(settle_on_surface(cloud, normals, options.smoothing, options.inset), 0.0, "gamma", options.mass, options.cell);
+   const std::vector<Eigen::Vector3d> settled = settle_on_surface(cloud, normals, options.smoothing, options.inset);
+   const CloudObject stand_in = object_from_points(settled, 0.0, "gamma", options.mass, options.cell);
    gaze_pose_t placed{};
    placed.position = {stand_in.origin.x(), stand_in.origin.y(), stand_in.origin.z()};
    placed.orientation.w = 1.0;

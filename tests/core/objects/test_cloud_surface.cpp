@@ -134,8 +134,10 @@ TEST(CloudSurface, BadInputIsAnErrorNamingIt) {
    EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"radius"}, [&] { settle_on_surface(one, up, -0.001, 0); }));
    EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"radius"}, [&] { settle_on_surface(one, up, nan, 0); }));
    EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"inset"}, [&] { settle_on_surface(one, up, 0.005, -1); }));
-   EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"point 0"}, [&] { settle_on_surface({{nan, 0, 0}}, up, 0.005, 0); }));
-   EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"point 0", "normal"}, [&] { settle_on_surface(one, {{0, nan, 1}}, 0.005, 0); }));
+   EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"point 0"},
+                            [&] { settle_on_surface({{nan, 0, 0}}, up, 0.005, 0); }));
+   EXPECT_TRUE(throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"point 0", "normal"},
+                            [&] { settle_on_surface(one, {{0, nan, 1}}, 0.005, 0); }));
    EXPECT_TRUE(settle_on_surface({}, {}, 0.005, 0.001).empty());
 }
 
