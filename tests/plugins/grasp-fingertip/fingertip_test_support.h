@@ -3,6 +3,7 @@
 // cylinder standing on z = 0) with exact outward normals.
 #include "core/grasp/grasp_contacts.h"
 #include "core/hand/hand_model.h"
+#include "tests/plugins/robot-sim/can_cloud.h"
 
 #include <cmath>
 #include <vector>
@@ -31,19 +32,7 @@ inline GraspCloud sphere_cloud(const Eigen::Vector3d &centre, double radius, int
 /// points about `spacing` apart.
 inline GraspCloud cylinder_cloud(double radius, double height, double spacing = 0.004) {
    std::vector<Eigen::Vector3d> positions, normals;
-   const int around = static_cast<int>(std::ceil(2 * M_PI * radius / spacing));
-   for (int k = 0; k <= static_cast<int>(height / spacing); ++k)
-      for (int i = 0; i < around; ++i) {
-         const double a = 2 * M_PI * i / around;
-         positions.emplace_back(radius * std::cos(a), radius * std::sin(a), k * spacing);
-         normals.emplace_back(std::cos(a), std::sin(a), 0.0);
-      }
-   for (double x = -radius; x <= radius; x += spacing)
-      for (double y = -radius; y <= radius; y += spacing)
-         if (x * x + y * y < radius * radius) {
-            positions.emplace_back(x, y, height);
-            normals.emplace_back(0.0, 0.0, 1.0);
-         }
+   sim::can_cloud(radius, height, spacing, positions, normals);
    return make_grasp_cloud(std::move(positions), std::move(normals));
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file can_cloud.h
 /// @brief What a camera sees of a can standing on the table at the origin: its side and its lid,
-/// sampled every `spacing` metres (never the underside). A Γ for the lift check's tests and bench,
-/// the same can side_grasp.h grasps.
+/// sampled every `spacing` metres (never the underside). A Γ for the lift check's tests and bench
+/// (the same can side_grasp.h grasps) and the fingertip planner's tests.
 
 #include <Eigen/Core>
 
