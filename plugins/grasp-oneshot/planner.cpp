@@ -94,14 +94,8 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
    if (options_.lift_check.count > 0 && !out.empty()) {
       // The first of the best few that lifts Γ's stand-in goes first: the verdict as one more
       // expert, of weight `weight`, for the one grasp it was asked of.
-      std::vector<Eigen::Vector3d> positions, normals;
-      positions.reserve(cloud.size());
-      normals.reserve(cloud.size());
-      for (const FeaturePoint &p : cloud) {
-         positions.push_back(p.position);
-         normals.push_back(p.normal);
-      }
-      const LiftCheckResult check = check_lifts(hand_, positions, normals, out, options_.lift_check, deadline);
+      const LiftCheckResult check =
+         check_lifts(hand_, output_cloud.positions, output_cloud.normals, out, options_.lift_check, deadline);
       if (report) {
          if (check.cut) report->time_cut = true;
          for (size_t i = 0; i < out.size(); ++i) {
