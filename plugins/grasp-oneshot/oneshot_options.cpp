@@ -63,6 +63,12 @@ const gaze_param_descriptor_t kParams[] = {
     "radius over which Γ's points are settled onto their surface before they become the stand-in, metres; 0: as seen"},
    {"lift_check_inset", GAZE_PARAM_NUMBER, "0.0025", 0, 0.05, nullptr,
     "metres Γ's points then move into the object (half a cell puts the cells' outer faces on the surface, on average)"},
+   {"lift_check_hand_friction", GAZE_PARAM_NUMBER, "0.8", 0.01, 10, nullptr,
+    "sliding friction of the hand in the stand-in's test (gaze.robot.sim's is 0.8)"},
+   {"lift_check_shift", GAZE_PARAM_NUMBER, "0", 0, 0.05, nullptr,
+    "metres; > 0: a grasp passes only if it also lifts the stand-in moved this far along ±x and ±y"},
+   {"lift_check_turn", GAZE_PARAM_NUMBER, "0", 0, 0.5, nullptr,
+    "radians; > 0: a grasp passes only if it also lifts the stand-in turned this far each way about the vertical"},
    {"lift_check_weight", GAZE_PARAM_NUMBER, "100", 0, 1e6, nullptr,
     "added to the score of the first grasp that lifted the stand-in; 0: all are tried and only reported"},
    {"time_limit", GAZE_PARAM_NUMBER, "30", 0.001, 1e5, nullptr, "seconds of wall time when the query gives none"},
@@ -163,6 +169,9 @@ PlannerOptions planner_options(const nlohmann::json &config) {
    o.lift_check.cell = number(config, "lift_check_cell", o.lift_check.cell);
    o.lift_check.smoothing = number(config, "lift_check_smoothing", o.lift_check.smoothing);
    o.lift_check.inset = number(config, "lift_check_inset", o.lift_check.inset);
+   o.lift_check.hand_friction = number(config, "lift_check_hand_friction", o.lift_check.hand_friction);
+   o.lift_check.shift = number(config, "lift_check_shift", o.lift_check.shift);
+   o.lift_check.turn = number(config, "lift_check_turn", o.lift_check.turn);
    o.lift_check.weight = number(config, "lift_check_weight", o.lift_check.weight);
    o.lift_check.threads = g.threads;
    if (g.gamma_min > g.gamma_max) fail(GAZE_ERROR_CONFIG, "config key \"gamma_min\": above gamma_max");

@@ -100,13 +100,17 @@ std::vector<GraspRecord> Planner::plan(const std::vector<FeaturePoint> &cloud, u
          if (check.cut) report->time_cut = true;
          for (size_t i = 0; i < out.size(); ++i) {
             if (!check.verdicts[i].tried) continue;
-            const LiftCheckVerdict &v = check.verdicts[i];
-            char head[160], slip[96];
-            std::snprintf(head, sizeof head, "lift check: grasp %zu by score (%s, score %.3f) on Γ's stand-in: ", i,
-                          out[i].grasp_type.c_str(), out[i].log_likelihood);
-            std::snprintf(slip, sizeof slip, " (slip %.1f mm, %.1f deg)", v.slip_translation * 1e3,
-                          v.slip_rotation * 180.0 / M_PI);
-            report->lift_checks.push_back(head + v.reason + slip);
+            // One line a test; the stand-in as built keeps the plain "on Γ's stand-in" of a check
+            // with one test.
+            for (const LiftCheckTrial &t : check.verdicts[i].trials) {
+               const std::string which = t.stand_in == "as built" ? "" : " " + t.stand_in;
+               char head[192], slip[96];
+               std::snprintf(head, sizeof head, "lift check: grasp %zu by score (%s, score %.3f) on Γ's stand-in%s: ", i,
+                             out[i].grasp_type.c_str(), out[i].log_likelihood, which.c_str());
+               std::snprintf(slip, sizeof slip, " (slip %.1f mm, %.1f deg)", t.slip_translation * 1e3,
+                             t.slip_rotation * 180.0 / M_PI);
+               report->lift_checks.push_back(head + t.reason + slip);
+            }
          }
       }
       if (check.first_lifted >= 0) {

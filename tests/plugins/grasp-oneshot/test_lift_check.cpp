@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace {
 
@@ -125,6 +126,78 @@ TEST_F(LiftCheck, APassedDeadlineTriesNothingAndSaysItWasCut) {
    EXPECT_TRUE(r.cut);
    EXPECT_EQ(r.first_lifted, -1);
    EXPECT_FALSE(r.verdicts[0].tried);
+}
+
+// With a shift, a grasp passes only if it also lifts the stand-in moved along ±x and ±y; the
+// tests run in that order and each is kept.
+TEST_F(LiftCheck, AShiftAddsFourMovedStandInsThatMustLiftToo) {
+   LiftCheckOptions o;
+   o.count = 1;
+   o.shift = 0.003;
+   o.weight = 0.0;
+   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const auto &v = r.verdicts[0];
+   ASSERT_EQ(v.trials.size(), 5u);
+   const char *names[] = {"as built", "moved +3.0 mm x", "moved -3.0 mm x", "moved +3.0 mm y", "moved -3.0 mm y"};
+   bool all = true;
+   for (size_t i = 0; i < 5; ++i) {
+      EXPECT_EQ(v.trials[i].stand_in, names[i]);
+      all = all && v.trials[i].lifted;
+   }
+   EXPECT_EQ(v.lifted, all);
+   EXPECT_EQ(r.first_lifted, all ? 0 : -1);
+   EXPECT_TRUE(v.trials[0].lifted) << v.trials[0].reason;  // the grasp holds the can where Γ put it
+}
+
+// Moved 4 cm (more than the can's radius) along one of the axes, the can is out of the side grasp's
+// reach or in its way: the verdict fails at that test, names it, and (weight > 0) skips the rest,
+// on any thread count.
+TEST_F(LiftCheck, AGraspThatHoldsOnlyWhereGammaPutTheObjectFails) {
+   LiftCheckOptions o;
+   o.count = 2;
+   o.shift = 0.04;
+   for (uint32_t threads : {1u, 2u}) {
+      o.threads = threads;
+      const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true, true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+      const auto &v = r.verdicts[0];
+      EXPECT_TRUE(v.tried);
+      EXPECT_FALSE(v.lifted);
+      ASSERT_FALSE(v.trials.empty());
+      EXPECT_TRUE(v.trials[0].lifted) << v.trials[0].reason;
+      EXPECT_FALSE(v.trials.back().lifted);
+      EXPECT_EQ(v.reason, v.trials.back().stand_in + ": " + v.trials.back().reason);
+      EXPECT_EQ(r.first_lifted, -1) << threads;
+      EXPECT_EQ(r.verdicts[1].trials.size(), v.trials.size()) << threads;  // the same grasp, the same tests
+   }
+}
+
+TEST_F(LiftCheck, ATurnAddsTwoTurnedStandIns) {
+   LiftCheckOptions o;
+   o.count = 1;
+   o.turn = 0.1;
+   o.weight = 0.0;
+   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const auto &v = r.verdicts[0];
+   ASSERT_EQ(v.trials.size(), 3u);
+   EXPECT_EQ(v.trials[1].stand_in, "turned +5.7 deg");
+   EXPECT_EQ(v.trials[2].stand_in, "turned -5.7 deg");
+   // The can is round: turned about its own axis it is the same can, and the grasp lifts it each time.
+   for (const auto &t : v.trials) EXPECT_TRUE(t.lifted) << t.stand_in << ": " << t.reason;
+   EXPECT_TRUE(v.lifted);
+}
+
+TEST_F(LiftCheck, ANegativeShiftOrTurnOrNoFrictionIsAnErrorNamingIt) {
+   LiftCheckOptions o;
+   o.count = 1;
+   for (int which = 0; which < 3; ++which) {
+      LiftCheckOptions bad = o;
+      if (which == 0) bad.shift = -0.001;
+      if (which == 1) bad.turn = std::nan("");
+      if (which == 2) bad.hand_friction = 0.0;
+      EXPECT_TRUE(gaze::test::throws_error(GAZE_ERROR_INVALID_ARGUMENT, {"check_lifts", "shift and turn"}, [&] {
+         check_lifts(hand_, cloud_, normals_, grasps({true}), bad, std::chrono::steady_clock::now() + std::chrono::minutes(1));
+      })) << which;
+   }
 }
 
 TEST_F(LiftCheck, ABadStandInIsAnErrorNamingIt) {
