@@ -6,6 +6,7 @@ grasps are planned (oneshot: the `fast` profile), and the top-ranked one is exec
     python3 scripts/grasp_table.py                       # 14 objects, 12 views vs 1 view
     python3 scripts/grasp_table.py --objects coke mug1 --complete-views 34 --single-view 0
     python3 scripts/grasp_table.py --plugins build/lib/gaze/plugins --top 3
+    python3 scripts/grasp_table.py --clouds complete --seed 12       # the complete clouds only
     python3 scripts/grasp_table.py --config '{"profile": "fast", "collision_weight": 20000}'
     python3 scripts/grasp_table.py --planner gaze.grasp.fingertip --config '{}'
     python3 scripts/grasp_table.py --top 10 --records lifts.jsonl   # every executed grasp, for analysis
@@ -113,6 +114,8 @@ def main(argv=None):
     parser.add_argument("--complete-views", type=int, default=12,
                         help="views of the complete cloud, spread over the 34 (default 12)")
     parser.add_argument("--single-view", type=int, default=0, help="the view of the partial cloud (default 0)")
+    parser.add_argument("--clouds", nargs="+", choices=("complete", "single"), default=["complete", "single"],
+                        help="which clouds of each object to plan on (default both)")
     parser.add_argument("--top", type=int, default=1, help="grasps executed per cloud (default 1)")
     parser.add_argument("--seed", type=int, default=7, help="planning seed (default 7)")
     parser.add_argument("--planner", default="gaze.grasp.oneshot",
@@ -151,6 +154,9 @@ def main(argv=None):
             scene = object_scene(name)
             row = [name]
             for key, indices in (("complete", complete_indices), ("single", [args.single_view])):
+                if key not in args.clouds:
+                    row += ["not planned", ""]
+                    continue
                 outcomes, count, seconds = trial(ctx, scene, hand, views, indices, args.top, args.seed,
                                                 args.planner, config, accounts, checks)
                 lifted[key] += bool(outcomes and outcomes[0][1].lifted)
@@ -165,7 +171,9 @@ def main(argv=None):
     if records:
         records.close()
     n = len(args.objects)
-    print("\ntop grasp lifted: complete %d/%d, single view %d/%d" % (lifted["complete"], n, lifted["single"], n))
+    names = {"complete": "complete", "single": "single view"}
+    print("\ntop grasp lifted: " + ", ".join("%s %d/%d" % (names[k], lifted[k], n) for k in ("complete", "single")
+                                             if k in args.clouds))
     return 0
 
 

@@ -77,6 +77,18 @@ class GraspTableTest(unittest.TestCase):
             if len(checks) == 2:
                 self.assertNotRegex(checks[0], r": lifted \(slip")
 
+    def test_clouds_complete_plans_on_the_complete_cloud_only(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "lifts.jsonl")
+            text = self.run_table("--clouds", "complete", "--records", path)
+            with open(path, encoding="utf-8") as f:
+                records = [json.loads(line) for line in f]
+        self.assertEqual([r["cloud"] for r in records], ["complete"])
+        row = next(line for line in text.splitlines() if line.startswith("| coke |"))
+        self.assertEqual([c.strip() for c in row.strip("|").split("|")][3], "not planned")
+        self.assertEqual(text.strip().splitlines()[-1],
+                         "top grasp lifted: complete %d/1" % (records[0]["result"] == "lifted"))
+
     def test_a_records_file_that_cannot_be_opened_is_named(self):
         err = io.StringIO()
         with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
