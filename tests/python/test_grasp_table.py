@@ -26,12 +26,16 @@ class GraspTableTest(unittest.TestCase):
         self.assertEqual(status, 0)
         return out.getvalue()
 
-    def test_records_hold_every_executed_grasp_and_agree_with_the_table(self):
+    def run_with_records(self, *extra):
+        """The table's text and the records it wrote to a fresh --records file."""
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "lifts.jsonl")
-            text = self.run_table("--top", "2", "--records", path)
+            text = self.run_table("--records", path, *extra)
             with open(path, encoding="utf-8") as f:
-                records = [json.loads(line) for line in f]
+                return text, [json.loads(line) for line in f]
+
+    def test_records_hold_every_executed_grasp_and_agree_with_the_table(self):
+        text, records = self.run_with_records("--top", "2")
         row = next(line for line in text.splitlines() if line.startswith("| coke |"))
         cells = [c.strip() for c in row.strip("|").split("|")]
         self.assertEqual(len(records), 4, records)  # 2 clouds × the 2 best grasps
@@ -60,11 +64,7 @@ class GraspTableTest(unittest.TestCase):
             sum(r["cloud"] == "complete" for r in lifted), sum(r["cloud"] == "single" for r in lifted)))
 
     def test_the_lift_checks_lines_go_with_the_first_grasps_record(self):
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "lifts.jsonl")
-            self.run_table("--top", "2", "--records", path, "--config", '{"profile": "fast", "lift_check": 2}')
-            with open(path, encoding="utf-8") as f:
-                records = [json.loads(line) for line in f]
+        _, records = self.run_with_records("--top", "2", "--config", '{"profile": "fast", "lift_check": 2}')
         for cloud in ("complete", "single"):
             first, second = [r for r in records if r["cloud"] == cloud]
             self.assertNotIn("lift_checks", second)
@@ -78,11 +78,7 @@ class GraspTableTest(unittest.TestCase):
                 self.assertNotRegex(checks[0], r": lifted \(slip")
 
     def test_clouds_complete_plans_on_the_complete_cloud_only(self):
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "lifts.jsonl")
-            text = self.run_table("--clouds", "complete", "--records", path)
-            with open(path, encoding="utf-8") as f:
-                records = [json.loads(line) for line in f]
+        text, records = self.run_with_records("--clouds", "complete")
         self.assertEqual([r["cloud"] for r in records], ["complete"])
         row = next(line for line in text.splitlines() if line.startswith("| coke |"))
         self.assertEqual([c.strip() for c in row.strip("|").split("|")][3], "not planned")

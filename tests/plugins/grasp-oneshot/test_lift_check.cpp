@@ -51,6 +51,9 @@ protected:
       LiftCheckOptions o;
       o.count = count;
       o.threads = threads;
+      return check(g, o);
+   }
+   LiftCheckResult check(const std::vector<GraspRecord> &g, const LiftCheckOptions &o) const {
       return check_lifts(hand_, cloud_, normals_, g, o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
    }
 
@@ -88,7 +91,7 @@ TEST_F(LiftCheck, WithWeightZeroEveryGraspIsTriedForTheRecord) {
    LiftCheckOptions o;
    o.count = 3;
    o.weight = 0.0;
-   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true, false, true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const LiftCheckResult r = check(grasps({true, false, true}), o);
    EXPECT_EQ(r.first_lifted, 0);
    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(r.verdicts[i].tried) << i;
    EXPECT_FALSE(r.verdicts[1].lifted);
@@ -135,7 +138,7 @@ TEST_F(LiftCheck, AShiftAddsFourMovedStandInsThatMustLiftToo) {
    o.count = 1;
    o.shift = 0.003;
    o.weight = 0.0;
-   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const LiftCheckResult r = check(grasps({true}), o);
    const auto &v = r.verdicts[0];
    ASSERT_EQ(v.trials.size(), 5u);
    const char *names[] = {"as built", "moved +3.0 mm x", "moved -3.0 mm x", "moved +3.0 mm y", "moved -3.0 mm y"};
@@ -158,7 +161,7 @@ TEST_F(LiftCheck, AGraspThatHoldsOnlyWhereGammaPutTheObjectFails) {
    o.shift = 0.04;
    for (uint32_t threads : {1u, 2u}) {
       o.threads = threads;
-      const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true, true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+      const LiftCheckResult r = check(grasps({true, true}), o);
       const auto &v = r.verdicts[0];
       EXPECT_TRUE(v.tried);
       EXPECT_FALSE(v.lifted);
@@ -176,7 +179,7 @@ TEST_F(LiftCheck, ATurnAddsTwoTurnedStandIns) {
    o.count = 1;
    o.turn = 0.1;
    o.weight = 0.0;
-   const LiftCheckResult r = check_lifts(hand_, cloud_, normals_, grasps({true}), o, std::chrono::steady_clock::now() + std::chrono::minutes(5));
+   const LiftCheckResult r = check(grasps({true}), o);
    const auto &v = r.verdicts[0];
    ASSERT_EQ(v.trials.size(), 3u);
    EXPECT_EQ(v.trials[1].stand_in, "turned +5.7 deg");
